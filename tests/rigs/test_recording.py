@@ -140,12 +140,15 @@ def test_particle_subset_is_fixed_seeded_and_what_is_stored(tmp_path):
     assert not np.array_equal(other.particle_indices, idx)
 
     # Every stored frame holds exactly the same subset of the logged positions.
+    # Chunks come back in no particular time order: sort rows by sim_time.
     stored = []
     for chunk in RrdReader(tmp_path / "a.rrd").stream():
         if chunk.entity_path == "/particles" and not chunk.is_static:
             batch = chunk.to_record_batch()
+            times = batch.column("sim_time").cast("int64").to_pylist()
             rows = batch.column("Points3D:positions").to_pylist()
-            stored += [np.asarray(row, dtype=np.float32) for row in rows]
+            stored += [(t, np.asarray(row, dtype=np.float32)) for t, row in zip(times, rows, strict=True)]
+    stored = [row for _, row in sorted(stored, key=lambda item: item[0])]
     assert len(stored) == 3
     for pos, got in zip(logged, stored, strict=True):
         np.testing.assert_allclose(got, pos[idx].astype(np.float32), rtol=0, atol=1e-7)
