@@ -73,7 +73,7 @@ class TireSize:
 
 _SIZE_RE = re.compile(
     r"^\s*(?:P|LT|T)?\s*(?P<width>\d{3})\s*/\s*(?P<aspect>\d{2,3})\s*(?:Z?R|D|B|-)\s*"
-    r"(?P<rim>\d{2}(?:\.\d)?)(?:\s+\S.*)?$",
+    r"(?P<rim>\d{2}(?:\.\d)?)(?:\s+\S.*?)?\s*$",
     re.IGNORECASE,
 )
 
