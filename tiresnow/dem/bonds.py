@@ -1,0 +1,270 @@
+"""Parallel bonds: sintered necks between snow grains (Potyondy & Cundall 2004).
+
+A bond is a cylinder of cement of radius ``rb = radius_ratio * min(r_i, r_j)`` glued between two
+spheres at the moment the bed is made. It acts in parallel with the Hertz–Mindlin contact and
+carries a normal force, a shear force, a twisting and a bending moment, with area, second moment
+and polar moment
+
+    A = pi rb^2,   I = pi rb^4 / 4,   J = pi rb^4 / 2
+
+and normal/shear stiffness per unit area ``kn = E_b / (r_i + r_j)``, ``ks = kn / stiffness_ratio``
+[Pa/m] (PFC's convention). With ``d`` the centre distance and ``d0`` its value at bonding,
+``n`` the unit normal from i to j, the loads on j are
+
+    F_n = kn A (d0 - d) n                              (total form: no drift)
+    F_s <- proj_t(F_s) - ks A v_t dt                   (incremental, rotated with the contact)
+    M_t <- (M_t . n) n - ks J w_n dt                   (twist,   w_n = (w_rel . n) n)
+    M_b <- proj_t(M_b) - kn I w_b dt                   (bending, w_b = w_rel - w_n)
+
+with ``v_t`` the tangential relative velocity of j's surface at the bond centre and
+``w_rel = w_j - w_i``; i receives the opposite loads, plus the moments of the forces about the
+two centres. Viscous dashpots of critical-damping ratio ``damping`` act on each component.
+The bond breaks, irreversibly, when (Potyondy & Cundall 2004, eq. 12)
+
+    sigma = -|F_n|_signed / A + |M_b| rb / I  >=  tensile_strength     (tension positive)
+    tau   = |F_s| / A + |M_t| rb / J          >=  shear_strength
+
+Storage (B bonds): ``bonds_ij`` (B, 2) int64; ``bonds_par`` (B, 7) = d0, rb, kn, ks,
+tensile_strength, shear_strength, damping; ``bonds_state`` (B, 9) = F_s, M_t, M_b on j;
+``bonds_broken`` (B,) uint8.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._numba import FASTMATH, njit
+
+__all__ = ["BondModel", "find_bond_pairs", "make_bonds"]
+
+PAR_D0, PAR_RB, PAR_KN, PAR_KS, PAR_SIGMA, PAR_TAU, PAR_ZETA = range(7)
+
+
+@dataclass(frozen=True)
+class BondModel:
+    """Parameters of the parallel bond.
+
+    Attributes:
+        young_modulus: bond modulus E_b [Pa]; kn = E_b / (r_i + r_j) [Pa/m].
+        stiffness_ratio: kn / ks [-].
+        radius_ratio: rb / min(r_i, r_j) [-], in (0, 1].
+        tensile_strength: sigma_c [Pa].
+        shear_strength: tau_c [Pa].
+        damping: critical-damping ratio of the bond dashpots [-], in [0, 1].
+        gap_tolerance: pairs whose surface gap is below ``gap_tolerance * min(r_i, r_j)`` at
+            bonding time get a bond [-].
+    """
+
+    young_modulus: float = 5e6
+    stiffness_ratio: float = 2.5
+    radius_ratio: float = 0.5
+    tensile_strength: float = 1e5
+    shear_strength: float = 1e5
+    damping: float = 0.2
+    gap_tolerance: float = 0.05
+
+    def __post_init__(self):
+        rules = {
+            "young_modulus": self.young_modulus > 0,
+            "stiffness_ratio": self.stiffness_ratio > 0,
+            "radius_ratio": 0 < self.radius_ratio <= 1,
+            "tensile_strength": self.tensile_strength > 0,
+            "shear_strength": self.shear_strength > 0,
+            "damping": 0 <= self.damping <= 1,
+            "gap_tolerance": 0 <= self.gap_tolerance <= 1,
+        }
+        allowed = {"radius_ratio": "in (0, 1]", "damping": "in [0, 1]", "gap_tolerance": "in [0, 1]"}
+        for key, ok in rules.items():
+            value = getattr(self, key)
+            if not (math.isfinite(value) and ok):
+                raise ValueError(f"BondModel.{key} must be {allowed.get(key, '> 0')}, got {value!r}")
+
+
+def find_bond_pairs(positions, radii, gap_tolerance, start, nbr):
+    """Pairs (i, j) of the neighbour list whose surface gap < gap_tolerance * min(r_i, r_j)."""
+    rows = np.repeat(np.arange(len(radii)), np.diff(start))
+    cols = nbr[: len(rows)]
+    d = np.linalg.norm(positions[cols] - positions[rows], axis=1)
+    gap = d - radii[rows] - radii[cols]
+    keep = gap < gap_tolerance * np.minimum(radii[rows], radii[cols])
+    return np.stack([rows[keep], cols[keep]], axis=1).astype(np.int64)
+
+
+def make_bonds(pairs, positions, radii, model: BondModel):
+    """Bond arrays (ij, par, state, broken) for ``pairs`` at the current ``positions``."""
+    pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+    i, j = pairs[:, 0], pairs[:, 1]
+    par = np.zeros((len(pairs), 7))
+    par[:, PAR_D0] = np.linalg.norm(positions[j] - positions[i], axis=1)
+    par[:, PAR_RB] = model.radius_ratio * np.minimum(radii[i], radii[j])
+    par[:, PAR_KN] = model.young_modulus / (radii[i] + radii[j])
+    par[:, PAR_KS] = par[:, PAR_KN] / model.stiffness_ratio
+    par[:, PAR_SIGMA] = model.tensile_strength
+    par[:, PAR_TAU] = model.shear_strength
+    par[:, PAR_ZETA] = model.damping
+    return pairs, par, np.zeros((len(pairs), 9)), np.zeros(len(pairs), dtype=np.uint8)
+
+
+def bond_critical_timestep(bonds_ij, bonds_par, masses, radii):
+    """Smallest 1/omega [s] over the bonds' axial and bending oscillators (0 bonds: inf).
+
+    omega_n^2 = kn A / m*,  omega_b^2 = kn I / I*  with m*, I* the pair's reduced mass and
+    moment of inertia (solid spheres, I = 2/5 m r^2). Velocity Verlet is stable for
+    omega dt < 2; tiresnow's limit is dt <= 1/omega_max (a factor 2 of margin).
+    """
+    if len(bonds_ij) == 0:
+        return math.inf
+    i, j = bonds_ij[:, 0], bonds_ij[:, 1]
+    rb = bonds_par[:, PAR_RB]
+    kn = bonds_par[:, PAR_KN]
+    area = math.pi * rb**2
+    inertia = math.pi * rb**4 / 4
+    m_eff = masses[i] * masses[j] / (masses[i] + masses[j])
+    ii, ij = 0.4 * masses[i] * radii[i] ** 2, 0.4 * masses[j] * radii[j] ** 2
+    i_eff = ii * ij / (ii + ij)
+    omega = np.sqrt(np.maximum(kn * area / m_eff, kn * inertia / i_eff))
+    return float(1.0 / omega.max())
+
+
+@njit(inline="always", fastmath=FASTMATH, cache=True)
+def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_state,
+               bonds_broken, dt, fb, tb):
+    """Add bond ``k``'s loads to the force/torque buffers ``fb, tb``; return 1 if it broke."""
+    i = bonds_ij[k, 0]
+    j = bonds_ij[k, 1]
+    ri = radius[i]
+    rj = radius[j]
+    dx = pos[j, 0] - pos[i, 0]
+    dy = pos[j, 1] - pos[i, 1]
+    dz = pos[j, 2] - pos[i, 2]
+    d = math.sqrt(dx * dx + dy * dy + dz * dz)
+    nx = dx / d
+    ny = dy / d
+    nz = dz / d
+    li = ri + 0.5 * (d - ri - rj)      # bond centre distance from i's and j's centres
+    lj = d - li
+    d0 = bonds_par[k, 0]
+    rb = bonds_par[k, 1]
+    kn = bonds_par[k, 2]
+    ks = bonds_par[k, 3]
+    zeta = bonds_par[k, 6]
+    area = math.pi * rb * rb
+    inertia = 0.25 * math.pi * rb * rb * rb * rb
+    polar = 2.0 * inertia
+    inv_i = inv_mass[i]
+    inv_j = inv_mass[j]
+    inv_sum = inv_i + inv_j
+    if inv_sum == 0.0:
+        return 0
+    # relative velocity of j's surface w.r.t. i's at the bond centre
+    vix = vel[i, 0] + omega[i, 1] * li * nz - omega[i, 2] * li * ny
+    viy = vel[i, 1] + omega[i, 2] * li * nx - omega[i, 0] * li * nz
+    viz = vel[i, 2] + omega[i, 0] * li * ny - omega[i, 1] * li * nx
+    vjx = vel[j, 0] - (omega[j, 1] * lj * nz - omega[j, 2] * lj * ny)
+    vjy = vel[j, 1] - (omega[j, 2] * lj * nx - omega[j, 0] * lj * nz)
+    vjz = vel[j, 2] - (omega[j, 0] * lj * ny - omega[j, 1] * lj * nx)
+    vx = vjx - vix
+    vy = vjy - viy
+    vz = vjz - viz
+    vn = vx * nx + vy * ny + vz * nz
+    vtx = vx - vn * nx
+    vty = vy - vn * ny
+    vtz = vz - vn * nz
+    wx = omega[j, 0] - omega[i, 0]
+    wy = omega[j, 1] - omega[i, 1]
+    wz = omega[j, 2] - omega[i, 2]
+    wn = wx * nx + wy * ny + wz * nz
+    wbx = wx - wn * nx
+    wby = wy - wn * ny
+    wbz = wz - wn * nz
+    st = bonds_state[k]
+    # shear force: rotate into the tangent plane keeping its magnitude, then increment
+    sx = st[0]
+    sy = st[1]
+    sz = st[2]
+    s2 = sx * sx + sy * sy + sz * sz
+    sn = sx * nx + sy * ny + sz * nz
+    sx -= sn * nx
+    sy -= sn * ny
+    sz -= sn * nz
+    p2 = sx * sx + sy * sy + sz * sz
+    if p2 > 0.0:
+        c = math.sqrt(s2 / p2)
+        sx *= c
+        sy *= c
+        sz *= c
+    sx -= ks * area * vtx * dt
+    sy -= ks * area * vty * dt
+    sz -= ks * area * vtz * dt
+    # twist moment: keep along n
+    mt = st[3] * nx + st[4] * ny + st[5] * nz - ks * polar * wn * dt
+    # bending moment: rotate into the tangent plane, then increment
+    bx = st[6]
+    by = st[7]
+    bz = st[8]
+    b2 = bx * bx + by * by + bz * bz
+    bn = bx * nx + by * ny + bz * nz
+    bx -= bn * nx
+    by -= bn * ny
+    bz -= bn * nz
+    q2 = bx * bx + by * by + bz * bz
+    if q2 > 0.0:
+        c = math.sqrt(b2 / q2)
+        bx *= c
+        by *= c
+        bz *= c
+    bx -= kn * inertia * wbx * dt
+    by -= kn * inertia * wby * dt
+    bz -= kn * inertia * wbz * dt
+    fn = kn * area * (d0 - d)
+    sigma = -fn / area + math.sqrt(bx * bx + by * by + bz * bz) * rb / inertia
+    tau = math.sqrt(sx * sx + sy * sy + sz * sz) / area + abs(mt) * rb / polar
+    if sigma >= bonds_par[k, 4] or tau >= bonds_par[k, 5]:
+        bonds_broken[k] = 1
+        return 1
+    st[0] = sx
+    st[1] = sy
+    st[2] = sz
+    st[3] = mt * nx
+    st[4] = mt * ny
+    st[5] = mt * nz
+    st[6] = bx
+    st[7] = by
+    st[8] = bz
+    # dashpots (critical-damping ratio zeta on the axial, shear, twist and bending oscillators)
+    m_eff = 1.0 / inv_sum
+    ii_i = 0.4 / (inv_i * ri * ri) if inv_i > 0.0 else 0.0
+    ii_j = 0.4 / (inv_j * rj * rj) if inv_j > 0.0 else 0.0
+    inv_rot = (1.0 / ii_i if ii_i > 0.0 else 0.0) + (1.0 / ii_j if ii_j > 0.0 else 0.0)
+    i_eff = 1.0 / inv_rot
+    cn = 2.0 * zeta * math.sqrt(kn * area * m_eff)
+    cs = 2.0 * zeta * math.sqrt(ks * area * m_eff)
+    cb = 2.0 * zeta * math.sqrt(kn * inertia * i_eff)
+    ct = 2.0 * zeta * math.sqrt(ks * polar * i_eff)
+    fnt = fn - cn * vn
+    fjx = fnt * nx + sx - cs * vtx
+    fjy = fnt * ny + sy - cs * vty
+    fjz = fnt * nz + sz - cs * vtz
+    mjx = mt * nx - ct * wn * nx + bx - cb * wbx
+    mjy = mt * ny - ct * wn * ny + by - cb * wby
+    mjz = mt * nz - ct * wn * nz + bz - cb * wbz
+    fb[j, 0] += fjx
+    fb[j, 1] += fjy
+    fb[j, 2] += fjz
+    fb[i, 0] -= fjx
+    fb[i, 1] -= fjy
+    fb[i, 2] -= fjz
+    # moments of the forces: j's lever is -lj n, i's lever is +li n (force -F_j)
+    cx = ny * fjz - nz * fjy
+    cy = nz * fjx - nx * fjz
+    cz = nx * fjy - ny * fjx
+    tb[j, 0] += -lj * cx + mjx
+    tb[j, 1] += -lj * cy + mjy
+    tb[j, 2] += -lj * cz + mjz
+    tb[i, 0] += -li * cx - mjx
+    tb[i, 1] += -li * cy - mjy
+    tb[i, 2] += -li * cz - mjz
+    return 0

@@ -1,0 +1,206 @@
+"""Contact laws: Hertz–Mindlin (no-slip) with history, rolling resistance, SJKR cohesion.
+
+One function, :func:`contact_law`, evaluates a single contact; the pair, wall and body loops of
+:mod:`tiresnow.dem.forces` all call it (inlined by numba). The law's parts are chosen once from
+configuration as integer codes (``ROLLING_*``) that are loop-invariant arguments, so LLVM hoists
+the branch out of the contact loop; no string is looked at in the hot loop.
+
+Notation: contact between body ``i`` and body ``j`` (a sphere, a wall or a rigid body); ``n`` is
+the unit normal pointing from ``i`` to ``j``; ``delta > 0`` the overlap [m]; ``R*`` the effective
+radius, ``m*`` the effective mass; ``v_rel = v_j(c) - v_i(c)`` the relative velocity of the two
+surfaces at the contact point c; ``w_rel = w_i - w_j`` the relative angular velocity.
+
+Normal (Hertz; EDEM "Hertz-Mindlin (no slip)", LIGGGHTS ``model hertz``):
+
+    F_n = 4/3 E* sqrt(R*) delta^(3/2)  +  2 sqrt(5/6) beta sqrt(S_n m*) (v_rel . n)
+    S_n = 2 E* sqrt(R* delta)                                              [N/m]
+
+The force on i is ``-F_n n``; with ``beta <= 0`` and ``v_rel . n < 0`` while approaching, the
+dashpot adds repulsion. F_n is not clipped at zero (LIGGGHTS default), which makes the rebound
+speed ratio equal the input restitution exactly.
+
+Tangential (Mindlin no-slip spring with history; LIGGGHTS ``tangential history``):
+
+    xi_t <- proj_t(xi_t) + v_t dt        (xi_t kept per contact, rotated into the tangent plane)
+    S_t  = 8 G* sqrt(R* delta)
+    F_t  = S_t xi_t - 2 sqrt(5/6) beta sqrt(S_t m*) v_t        (force on i)
+    |S_t xi_t| > mu |F_n|  ->  xi_t scaled to the Coulomb cone, F_t = S_t xi_t (no dashpot)
+
+Rolling resistance on the relative rolling velocity w_r = w_rel - (w_rel . n) n:
+
+* CDT, constant directional torque (EDEM default "type A", LIGGGHTS ``rolling_friction cdt``):
+      M_r = -mu_r R* |F_n| w_r / |w_r|
+* EPSD, elastic–plastic spring–dashpot (LIGGGHTS ``rolling_friction epsd2``; Iwashita & Oda
+  1998; Ai et al. 2011):
+      k_r = 2.25 k_n mu_r^2 R*^2,  k_n = 4/3 E* sqrt(R* delta)
+      M_r <- proj_t(M_r) - k_r w_r dt,   |M_r| <= mu_r R* |F_n|
+      M_d = -eta_r 2 sqrt(I* k_r) w_r   while the spring is below its limit (I* the pair's
+            reduced moment of inertia; eta_r = 0 is LIGGGHTS epsd2, eta_r > 0 its epsd)
+  It has an elastic branch and so a true static state (CDT jitters at rest).
+
+Cohesion, simplified JKR (LIGGGHTS ``cohesion sjkr``):
+
+    F_c = k A,   A = pi a^2 the area of the overlap circle,   k [J/m^3]
+  acting as attraction (subtracted from F_n); it does not enter the Coulomb limit, which uses
+  the repulsive part only (adhesion raises the shear strength of a contact).
+"""
+
+import math
+
+from ._numba import FASTMATH, njit
+
+ROLLING_NONE = 0
+ROLLING_CDT = 1
+ROLLING_EPSD = 2
+ROLLING_MODELS = {"none": ROLLING_NONE, "cdt": ROLLING_CDT, "epsd": ROLLING_EPSD}
+
+_SQRT_5_6 = math.sqrt(5.0 / 6.0)
+
+
+@njit(inline="always", fastmath=FASTMATH, cache=True)
+def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k_coh, area,
+                vx, vy, vz, wx, wy, wz, dt, hist, rhist, k, rolling_model, i_eff, eta_r):
+    """Force and rolling torque on body i for one contact (see module docstring).
+
+    Args:
+        nx, ny, nz: unit normal from i to j.
+        delta: overlap [m] (> 0).
+        r_eff, m_eff: R* [m], m* [kg].
+        e_eff, g_eff, beta, mu, mu_r, k_coh: pair properties (see ``ContactTable``).
+        area: contact area for cohesion [m^2].
+        vx, vy, vz: relative surface velocity v_j(c) - v_i(c) [m/s].
+        wx, wy, wz: relative angular velocity w_i - w_j [rad/s].
+        dt: time step [s].
+        hist: (K, 3) tangential displacement history [m]; row ``k`` is updated in place.
+        rhist: (K, 3) rolling torque history [N m] (EPSD only); row ``k`` updated in place.
+        rolling_model: ROLLING_NONE, ROLLING_CDT or ROLLING_EPSD.
+        i_eff: reduced moment of inertia I* [kg m^2] (EPSD dashpot).
+        eta_r: EPSD rolling damping ratio [-].
+
+    Returns:
+        (fn_x, fn_y, fn_z, ft_x, ft_y, ft_z, mr_x, mr_y, mr_z): the normal-force part, the
+        tangential-force part (both on i) and the rolling torque on i.
+    """
+    sq = math.sqrt(r_eff * delta)
+    sn = 2.0 * e_eff * sq
+    vn = vx * nx + vy * ny + vz * nz
+    fn_rep = 4.0 / 3.0 * e_eff * sq * delta + 2.0 * _SQRT_5_6 * beta * math.sqrt(sn * m_eff) * vn
+    fn = fn_rep - k_coh * area
+    afn = abs(fn_rep)
+
+    # tangential spring: rotate the stored displacement into the current tangent plane
+    vtx = vx - vn * nx
+    vty = vy - vn * ny
+    vtz = vz - vn * nz
+    hx = hist[k, 0]
+    hy = hist[k, 1]
+    hz = hist[k, 2]
+    h2 = hx * hx + hy * hy + hz * hz
+    if h2 > 0.0:
+        hn = hx * nx + hy * ny + hz * nz
+        hx -= hn * nx
+        hy -= hn * ny
+        hz -= hn * nz
+        p2 = hx * hx + hy * hy + hz * hz
+        if p2 > 0.0:
+            s = math.sqrt(h2 / p2)
+            hx *= s
+            hy *= s
+            hz *= s
+    hx += vtx * dt
+    hy += vty * dt
+    hz += vtz * dt
+    st = 8.0 * g_eff * sq
+    ftx = st * hx
+    fty = st * hy
+    ftz = st * hz
+    fs2 = ftx * ftx + fty * fty + ftz * ftz
+    flim = mu * afn
+    if fs2 > flim * flim:
+        ratio = flim / math.sqrt(fs2)
+        hx *= ratio
+        hy *= ratio
+        hz *= ratio
+        ftx *= ratio
+        fty *= ratio
+        ftz *= ratio
+    else:
+        gt = -2.0 * _SQRT_5_6 * beta * math.sqrt(st * m_eff)
+        ftx += gt * vtx
+        fty += gt * vty
+        ftz += gt * vtz
+    hist[k, 0] = hx
+    hist[k, 1] = hy
+    hist[k, 2] = hz
+
+    # rolling resistance
+    mrx = 0.0
+    mry = 0.0
+    mrz = 0.0
+    if rolling_model != ROLLING_NONE and mu_r > 0.0:
+        wn = wx * nx + wy * ny + wz * nz
+        wrx = wx - wn * nx
+        wry = wy - wn * ny
+        wrz = wz - wn * nz
+        mlim = mu_r * r_eff * afn
+        if rolling_model == ROLLING_CDT:
+            wr = math.sqrt(wrx * wrx + wry * wry + wrz * wrz)
+            if wr > 0.0:
+                c = -mlim / wr
+                mrx = c * wrx
+                mry = c * wry
+                mrz = c * wrz
+        else:
+            mx = rhist[k, 0]
+            my = rhist[k, 1]
+            mz = rhist[k, 2]
+            m2 = mx * mx + my * my + mz * mz
+            if m2 > 0.0:
+                mn = mx * nx + my * ny + mz * nz
+                mx -= mn * nx
+                my -= mn * ny
+                mz -= mn * nz
+                q2 = mx * mx + my * my + mz * mz
+                if q2 > 0.0:
+                    s = math.sqrt(m2 / q2)
+                    mx *= s
+                    my *= s
+                    mz *= s
+            kr = 2.25 * (4.0 / 3.0 * e_eff * sq) * mu_r * mu_r * r_eff * r_eff
+            mx -= kr * wrx * dt
+            my -= kr * wry * dt
+            mz -= kr * wrz * dt
+            mm2 = mx * mx + my * my + mz * mz
+            cr = 0.0
+            if mm2 > mlim * mlim:
+                s = mlim / math.sqrt(mm2)
+                mx *= s
+                my *= s
+                mz *= s
+            elif eta_r > 0.0:
+                cr = eta_r * 2.0 * math.sqrt(i_eff * kr)
+            rhist[k, 0] = mx
+            rhist[k, 1] = my
+            rhist[k, 2] = mz
+            mrx = mx - cr * wrx
+            mry = my - cr * wry
+            mrz = mz - cr * wrz
+
+    return (-fn * nx, -fn * ny, -fn * nz, ftx, fty, ftz, mrx, mry, mrz)
+
+
+@njit(inline="always", fastmath=FASTMATH, cache=True)
+def sphere_overlap_area(dist, ri, rj):
+    """Area pi a^2 of the circle where two overlapping spheres intersect [m^2].
+
+        a^2 = ri^2 - ((d^2 - rj^2 + ri^2) / (2 d))^2
+    """
+    x = (dist * dist - rj * rj + ri * ri) / (2.0 * dist)
+    a2 = ri * ri - x * x
+    return math.pi * a2 if a2 > 0.0 else 0.0
+
+
+@njit(inline="always", fastmath=FASTMATH, cache=True)
+def wall_overlap_area(r, delta):
+    """Area pi (2 r delta - delta^2) of a sphere's cap cut by a plane [m^2]."""
+    return math.pi * delta * (2.0 * r - delta)

@@ -1,0 +1,254 @@
+"""Force evaluation: sphere pairs, sphere–wall/body contacts and parallel bonds.
+
+All loops are split into ``nt`` static, contiguous chunks (one per thread); each chunk
+accumulates into its own buffer row, and the buffers are summed in a fixed order. So the
+result is bit-identical for a given thread count, whatever the OS scheduler does.
+
+Wall accumulator layout (``wall_buf[t, w, :]``, one row per plane then per body, 12 values,
+force and torque *on the wall*): ``0:3`` total contact force [N], ``3:6`` torque about the body
+centre (a plane: about its ``point``) [N m],
+``6:9`` sum of the normal-force parts [N], ``9:12`` sum of the tangential-force parts [N].
+"""
+
+import math
+
+import numpy as np
+
+from ._numba import FASTMATH, njit, prange
+from .bonds import bond_force
+from .contact import contact_law, sphere_overlap_area, wall_overlap_area
+from .geometry import plane_distance, rounded_cylinder_distance
+
+WALL_FIELDS = 12
+
+
+@njit(fastmath=FASTMATH, cache=True, parallel=True)
+def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
+                   start, nbr, hist, rhist,
+                   wstart, wid, whist, wrhist,
+                   p_point, p_normal, p_mat,
+                   b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
+                   bonds_ij, bonds_par, bonds_state, bonds_broken,
+                   e_eff, g_eff, beta, mu, mu_r, coh,
+                   rolling_model, eta_r, dt, f_buf, t_buf, wall_buf):
+    """Fill the per-thread buffers with every contact and bond force (see module docstring).
+
+    Shapes: ``pos, vel, omega`` (N, 3); ``radius, inv_mass`` (N,); ``material`` (N,) int;
+    ``start`` (N+1,) CSR offsets of the half neighbour list ``nbr`` (j > i) with histories
+    ``hist, rhist`` (K, 3); ``wstart, wid, whist, wrhist`` the same for wall contacts (wall id
+    < P: plane, else body id + P); ``b_geom`` (B, 3) = radius, half-width, edge radius;
+    bonds as in :mod:`tiresnow.dem.bonds`; ``f_buf, t_buf`` (nt, N, 3); ``wall_buf`` (nt, P + B, 12).
+    Returns the number of bonds broken during this call.
+    """
+    n = pos.shape[0]
+    nt = f_buf.shape[0]
+    n_planes = p_point.shape[0]
+    n_bonds = bonds_ij.shape[0]
+    broken_now = 0
+    for t in prange(nt):
+        fb = f_buf[t]
+        tb = t_buf[t]
+        bb = wall_buf[t]
+        fb[:] = 0.0
+        tb[:] = 0.0
+        bb[:] = 0.0
+        i0 = t * n // nt
+        i1 = (t + 1) * n // nt
+        for i in range(i0, i1):
+            xi = pos[i, 0]
+            yi = pos[i, 1]
+            zi = pos[i, 2]
+            ri = radius[i]
+            mi = material[i]
+            ii = inv_mass[i]
+            # ---------------- sphere-sphere ----------------
+            for k in range(start[i], start[i + 1]):
+                j = nbr[k]
+                dx = pos[j, 0] - xi
+                dy = pos[j, 1] - yi
+                dz = pos[j, 2] - zi
+                rj = radius[j]
+                rs = ri + rj
+                d2 = dx * dx + dy * dy + dz * dz
+                if d2 >= rs * rs:
+                    hist[k, 0] = 0.0
+                    hist[k, 1] = 0.0
+                    hist[k, 2] = 0.0
+                    if rolling_model == 2:
+                        rhist[k, 0] = 0.0
+                        rhist[k, 1] = 0.0
+                        rhist[k, 2] = 0.0
+                    continue
+                inv_sum = ii + inv_mass[j]
+                if inv_sum == 0.0:
+                    continue
+                d = math.sqrt(d2)
+                inv_d = 1.0 / d
+                nx = dx * inv_d
+                ny = dy * inv_d
+                nz = dz * inv_d
+                delta = rs - d
+                li = ri - 0.5 * delta      # lever arm from i's centre to the contact point
+                lj = rj - 0.5 * delta
+                # surface velocities at the contact point
+                vix = vel[i, 0] + omega[i, 1] * li * nz - omega[i, 2] * li * ny
+                viy = vel[i, 1] + omega[i, 2] * li * nx - omega[i, 0] * li * nz
+                viz = vel[i, 2] + omega[i, 0] * li * ny - omega[i, 1] * li * nx
+                vjx = vel[j, 0] - (omega[j, 1] * lj * nz - omega[j, 2] * lj * ny)
+                vjy = vel[j, 1] - (omega[j, 2] * lj * nx - omega[j, 0] * lj * nz)
+                vjz = vel[j, 2] - (omega[j, 0] * lj * ny - omega[j, 1] * lj * nx)
+                mj = material[j]
+                kc = coh[mi, mj]
+                area = sphere_overlap_area(d, ri, rj) if kc > 0.0 else 0.0
+                (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
+                    nx, ny, nz, delta, ri * rj / rs, 1.0 / inv_sum,
+                    e_eff[mi, mj], g_eff[mi, mj], beta[mi, mj], mu[mi, mj], mu_r[mi, mj], kc, area,
+                    vjx - vix, vjy - viy, vjz - viz,
+                    omega[i, 0] - omega[j, 0], omega[i, 1] - omega[j, 1], omega[i, 2] - omega[j, 2],
+                    dt, hist, rhist, k, rolling_model, 1.0 / (inv_inertia[i] + inv_inertia[j]), eta_r)
+                fx = fnx + ftx
+                fy = fny + fty
+                fz = fnz + ftz
+                fb[i, 0] += fx
+                fb[i, 1] += fy
+                fb[i, 2] += fz
+                fb[j, 0] -= fx
+                fb[j, 1] -= fy
+                fb[j, 2] -= fz
+                # torque of the tangential force: (+li n) x Ft on i, (-lj n) x (-Ft) on j
+                cx = ny * ftz - nz * fty
+                cy = nz * ftx - nx * ftz
+                cz = nx * fty - ny * ftx
+                tb[i, 0] += li * cx + mrx
+                tb[i, 1] += li * cy + mry
+                tb[i, 2] += li * cz + mrz
+                tb[j, 0] += lj * cx - mrx
+                tb[j, 1] += lj * cy - mry
+                tb[j, 2] += lj * cz - mrz
+            # ---------------- sphere-wall and sphere-body ----------------
+            if ii == 0.0:
+                continue
+            for k in range(wstart[i], wstart[i + 1]):
+                w = wid[k]
+                wvx = 0.0
+                wvy = 0.0
+                wvz = 0.0
+                wwx = 0.0
+                wwy = 0.0
+                wwz = 0.0
+                ox = 0.0
+                oy = 0.0
+                oz = 0.0
+                if w < n_planes:
+                    dist = plane_distance(xi, yi, zi, p_point[w, 0], p_point[w, 1], p_point[w, 2],
+                                          p_normal[w, 0], p_normal[w, 1], p_normal[w, 2])
+                    ux = p_normal[w, 0]
+                    uy = p_normal[w, 1]
+                    uz = p_normal[w, 2]
+                    mw = p_mat[w]
+                else:
+                    b = w - n_planes
+                    dist, ux, uy, uz = rounded_cylinder_distance(
+                        xi, yi, zi, b_pos[b, 0], b_pos[b, 1], b_pos[b, 2],
+                        b_axis[b, 0], b_axis[b, 1], b_axis[b, 2], b_geom[b, 0], b_geom[b, 1], b_geom[b, 2])
+                    mw = b_mat[b]
+                    wwx = b_omega[b, 0]
+                    wwy = b_omega[b, 1]
+                    wwz = b_omega[b, 2]
+                delta = ri - dist
+                if delta <= 0.0:
+                    whist[k, 0] = 0.0
+                    whist[k, 1] = 0.0
+                    whist[k, 2] = 0.0
+                    if rolling_model == 2:
+                        wrhist[k, 0] = 0.0
+                        wrhist[k, 1] = 0.0
+                        wrhist[k, 2] = 0.0
+                    continue
+                li = ri - 0.5 * delta
+                # contact normal from the sphere into the wall is -u
+                nx = -ux
+                ny = -uy
+                nz = -uz
+                cpx = xi + li * nx
+                cpy = yi + li * ny
+                cpz = zi + li * nz
+                if w >= n_planes:
+                    b = w - n_planes
+                    ox = cpx - b_pos[b, 0]
+                    oy = cpy - b_pos[b, 1]
+                    oz = cpz - b_pos[b, 2]
+                    wvx = b_vel[b, 0] + wwy * oz - wwz * oy
+                    wvy = b_vel[b, 1] + wwz * ox - wwx * oz
+                    wvz = b_vel[b, 2] + wwx * oy - wwy * ox
+                else:
+                    ox = cpx - p_point[w, 0]
+                    oy = cpy - p_point[w, 1]
+                    oz = cpz - p_point[w, 2]
+                vix = vel[i, 0] + omega[i, 1] * li * nz - omega[i, 2] * li * ny
+                viy = vel[i, 1] + omega[i, 2] * li * nx - omega[i, 0] * li * nz
+                viz = vel[i, 2] + omega[i, 0] * li * ny - omega[i, 1] * li * nx
+                kc = coh[mi, mw]
+                area = wall_overlap_area(ri, delta) if kc > 0.0 else 0.0
+                (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
+                    nx, ny, nz, delta, ri, 1.0 / ii,
+                    e_eff[mi, mw], g_eff[mi, mw], beta[mi, mw], mu[mi, mw], mu_r[mi, mw], kc, area,
+                    wvx - vix, wvy - viy, wvz - viz,
+                    omega[i, 0] - wwx, omega[i, 1] - wwy, omega[i, 2] - wwz,
+                    dt, whist, wrhist, k, rolling_model, 1.0 / inv_inertia[i], eta_r)
+                fx = fnx + ftx
+                fy = fny + fty
+                fz = fnz + ftz
+                fb[i, 0] += fx
+                fb[i, 1] += fy
+                fb[i, 2] += fz
+                tb[i, 0] += li * (ny * ftz - nz * fty) + mrx
+                tb[i, 1] += li * (nz * ftx - nx * ftz) + mry
+                tb[i, 2] += li * (nx * fty - ny * ftx) + mrz
+                # reaction on the wall: -F at the contact point, minus the rolling torque
+                bb[w, 0] -= fx
+                bb[w, 1] -= fy
+                bb[w, 2] -= fz
+                bb[w, 3] -= oy * fz - oz * fy + mrx
+                bb[w, 4] -= oz * fx - ox * fz + mry
+                bb[w, 5] -= ox * fy - oy * fx + mrz
+                bb[w, 6] -= fnx
+                bb[w, 7] -= fny
+                bb[w, 8] -= fnz
+                bb[w, 9] -= ftx
+                bb[w, 10] -= fty
+                bb[w, 11] -= ftz
+        # ---------------- parallel bonds ----------------
+        k0 = t * n_bonds // nt
+        k1 = (t + 1) * n_bonds // nt
+        for k in range(k0, k1):
+            if bonds_broken[k]:
+                continue
+            broken_now += bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par,
+                                     bonds_state, bonds_broken, dt, fb, tb)
+    return broken_now
+
+
+@njit(fastmath=FASTMATH, cache=True, parallel=True)
+def reduce_buffers(f_buf, t_buf, wall_buf, force, torque, wall_out):
+    """Sum the per-thread buffers in thread order into ``force``, ``torque``, ``wall_out``."""
+    nt = f_buf.shape[0]
+    n = force.shape[0]
+    for i in prange(n):
+        for c in range(3):
+            sf = 0.0
+            st = 0.0
+            for t in range(nt):
+                sf += f_buf[t, i, c]
+                st += t_buf[t, i, c]
+            force[i, c] = sf
+            torque[i, c] = st
+    wall_out[:] = 0.0
+    for t in range(nt):
+        wall_out += wall_buf[t]
+
+
+def allocate_buffers(n_particles, n_walls, n_chunks):
+    """Per-chunk force, torque and wall buffers for :func:`compute_forces`."""
+    return (np.zeros((n_chunks, n_particles, 3)), np.zeros((n_chunks, n_particles, 3)),
+            np.zeros((n_chunks, n_walls, WALL_FIELDS)))

@@ -1,0 +1,230 @@
+"""Velocity-Verlet time integration of spheres and rigid bodies, with list upkeep and health checks.
+
+One call of :func:`advance` runs ``nsteps`` steps entirely in compiled code:
+
+    v(t + dt/2) = v(t) + dt/2 a(t)                 (and w with torque / inertia)
+    x(t + dt)   = x(t) + dt v(t + dt/2)            (bodies: R <- Rot(w dt) R, Rodrigues)
+    rebuild the Verlet lists if a particle or body moved beyond the skin criterion
+    a(t + dt)   = forces at x(t + dt)
+    v(t + dt)   = v(t + dt/2) + dt/2 a(t + dt)
+
+Spheres are rotation-invariant, so only their angular velocity is integrated. A body's DOF is
+either prescribed (its velocity interpolated piecewise-linearly from a table, evaluated at the
+half step and at the full step) or free: integrated under the summed contact force plus an applied
+load table (and its weight, if it has gravity). Free rotations use a world-frame diagonal inertia,
+exact for spin about a symmetry axis (the only free rotation the rigs use).
+
+Health: after every step each particle is checked for NaN/inf, speed above ``v_max`` and
+position outside the domain box; the first offence stops the run with a status code
+(``STATUS_*``) and the particle's index, which :class:`~tiresnow.dem.simulation.Simulation`
+turns into a :class:`~tiresnow.dem.simulation.HealthError`.
+"""
+
+import math
+
+import numpy as np
+
+from ._numba import FASTMATH, njit, prange
+from .forces import compute_forces, reduce_buffers
+from .neighbors import build_pair_list, build_wall_list
+
+STATUS_OK = 0
+STATUS_NONFINITE = 1
+STATUS_SPEED = 2
+STATUS_DOMAIN = 3
+
+# counters layout
+C_REBUILDS, C_BROKEN, C_STATUS, C_INDEX, C_STEPS = range(5)
+
+
+@njit(inline="always", cache=True)
+def _table(times, values, count, t, c):
+    """Piecewise-linear value of column ``c`` at time t (constant beyond the ends)."""
+    if count == 1:
+        return values[0, c]
+    return np.interp(t, times[:count], values[:count, c])
+
+
+@njit(fastmath=FASTMATH, cache=True)
+def _bodies_half_kick(t, half_dt, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
+                      b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, offset):
+    """Half-kick of the free DOFs; body b's contact loads are row ``offset + b`` of ``wall_out``."""
+    for b in range(b_vel.shape[0]):
+        for c in range(6):
+            if b_free[b, c]:
+                load = _table(ld_t[b], ld_v[b], ld_n[b], t, c)
+                if c < 3:
+                    f = wall_out[offset + b, c] + load
+                    acc = f * b_inv_mass[b]
+                    if b_gravity[b]:
+                        acc += gravity[c]
+                    b_vel[b, c] += half_dt * acc
+                else:
+                    b_omega[b, c - 3] += half_dt * (wall_out[offset + b, c] + load) * b_inv_inertia[b, c - 3]
+
+
+@njit(fastmath=FASTMATH, cache=True)
+def _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n):
+    for b in range(b_vel.shape[0]):
+        for c in range(6):
+            if not b_free[b, c]:
+                v = _table(vt_t[b], vt_v[b], vt_n[b], t, c)
+                if c < 3:
+                    b_vel[b, c] = v
+                else:
+                    b_omega[b, c - 3] = v
+
+
+@njit(fastmath=FASTMATH, cache=True)
+def _bodies_drift(dt, b_pos, b_rot, b_vel, b_omega, b_axis):
+    for b in range(b_pos.shape[0]):
+        for c in range(3):
+            b_pos[b, c] += dt * b_vel[b, c]
+        wx = b_omega[b, 0]
+        wy = b_omega[b, 1]
+        wz = b_omega[b, 2]
+        w = math.sqrt(wx * wx + wy * wy + wz * wz)
+        if w > 0.0:
+            ang = w * dt
+            kx = wx / w
+            ky = wy / w
+            kz = wz / w
+            s = math.sin(ang)
+            cc = 1.0 - math.cos(ang)
+            r = np.empty((3, 3))
+            r[0, 0] = 1.0 - cc * (ky * ky + kz * kz)
+            r[0, 1] = -s * kz + cc * kx * ky
+            r[0, 2] = s * ky + cc * kx * kz
+            r[1, 0] = s * kz + cc * kx * ky
+            r[1, 1] = 1.0 - cc * (kx * kx + kz * kz)
+            r[1, 2] = -s * kx + cc * ky * kz
+            r[2, 0] = -s * ky + cc * kx * kz
+            r[2, 1] = s * kx + cc * ky * kz
+            r[2, 2] = 1.0 - cc * (kx * kx + ky * ky)
+            b_rot[b] = r @ b_rot[b]
+        for c in range(3):
+            b_axis[b, c] = b_rot[b, c, 2]
+
+
+@njit(fastmath=FASTMATH, cache=True, parallel=True)
+def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, pos_build, disp2):
+    """First half-kick and drift; ``disp2[i]`` = squared displacement since the last build."""
+    half = 0.5 * dt
+    for i in prange(pos.shape[0]):
+        im = inv_mass[i]
+        if im > 0.0:
+            for c in range(3):
+                vel[i, c] += half * (force[i, c] * im + gravity[c])
+                omega[i, c] += half * torque[i, c] * inv_inertia[i]
+                pos[i, c] += dt * vel[i, c]
+        dx = pos[i, 0] - pos_build[i, 0]
+        dy = pos[i, 1] - pos_build[i, 1]
+        dz = pos[i, 2] - pos_build[i, 2]
+        disp2[i] = dx * dx + dy * dy + dz * dz
+
+
+@njit(fastmath=FASTMATH, cache=True, parallel=True)
+def _kick_check(dt, gravity, damp_factor, vel, omega, force, torque, inv_mass, inv_inertia, pos,
+                domain_lo, domain_hi, v_max, bad):
+    """Second half-kick, optional background damping, and the health check (``bad[i]`` = code)."""
+    half = 0.5 * dt
+    v2max = v_max * v_max
+    nbad = 0
+    for i in prange(pos.shape[0]):
+        im = inv_mass[i]
+        if im > 0.0:
+            for c in range(3):
+                vel[i, c] = (vel[i, c] + half * (force[i, c] * im + gravity[c])) * damp_factor
+                omega[i, c] = (omega[i, c] + half * torque[i, c] * inv_inertia[i]) * damp_factor
+        v2 = vel[i, 0] ** 2 + vel[i, 1] ** 2 + vel[i, 2] ** 2
+        x = pos[i, 0]
+        y = pos[i, 1]
+        z = pos[i, 2]
+        code = 0
+        if not (math.isfinite(v2) and math.isfinite(x + y + z)):
+            code = STATUS_NONFINITE
+        elif v2 > v2max:
+            code = STATUS_SPEED
+        elif (x < domain_lo[0] or x > domain_hi[0] or y < domain_lo[1] or y > domain_hi[1]
+              or z < domain_lo[2] or z > domain_hi[2]):
+            code = STATUS_DOMAIN
+        bad[i] = code
+        if code != 0:
+            nbad += 1
+    return nbad
+
+
+@njit(cache=True)
+def _body_displacement(b_pos, b_axis, b_pos_build, b_axis_build, b_geom):
+    s = 0.0
+    for b in range(b_pos.shape[0]):
+        dp = 0.0
+        da = 0.0
+        for c in range(3):
+            dp += (b_pos[b, c] - b_pos_build[b, c]) ** 2
+            da += (b_axis[b, c] - b_axis_build[b, c]) ** 2
+        s = max(s, math.sqrt(dp) + math.sqrt(da) * (b_geom[b, 0] + b_geom[b, 1]))
+    return s
+
+
+@njit(cache=True)
+def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model, eta_r,
+            pos, vel, omega, force, torque, radius, inv_mass, inv_inertia, material, pos_build, disp2, bad,
+            start, nbr, hist, rhist, wstart, wid, whist, wrhist,
+            p_point, p_normal, p_mat,
+            b_pos, b_rot, b_axis, b_vel, b_omega, b_geom, b_mat, b_inv_mass, b_inv_inertia, b_free,
+            b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, b_pos_build, b_axis_build,
+            bonds_ij, bonds_par, bonds_state, bonds_broken,
+            e_eff, g_eff, beta, mu, mu_r, coh,
+            f_buf, t_buf, wall_buf, wall_out,
+            domain_lo, domain_hi, v_max, counters):
+    """Run ``nsteps`` velocity-Verlet steps from time ``t0`` (see module docstring).
+
+    ``force, torque, wall_out`` must hold the loads at ``t0`` on entry and hold those at the
+    end time on return. Returns the (possibly rebuilt) lists ``(start, nbr, hist, rhist,
+    wstart, wid, whist, wrhist)``. ``counters`` (int64, 5): rebuilds, bonds broken, status,
+    offending particle, steps completed.
+    """
+    half = 0.5 * dt
+    rolling = rolling_model == 2
+    n_planes = p_point.shape[0]
+    t = t0
+    for step in range(nsteps):
+        _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
+                          b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
+        _bodies_prescribe(t + half, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)
+        _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, pos_build, disp2)
+        _bodies_drift(dt, b_pos, b_rot, b_vel, b_omega, b_axis)
+        t = t0 + (step + 1) * dt
+        dmax = math.sqrt(disp2.max()) if disp2.shape[0] > 0 else 0.0
+        if 2.0 * dmax > skin or dmax + _body_displacement(b_pos, b_axis, b_pos_build, b_axis_build, b_geom) > body_skin:
+            start, nbr, hist, rhist = build_pair_list(pos, radius, skin, rolling, start, nbr, hist, rhist)
+            wstart, wid, whist, wrhist = build_wall_list(pos, radius, skin, body_skin, rolling, p_point,
+                                                         p_normal, b_pos, b_axis, b_geom,
+                                                         wstart, wid, whist, wrhist)
+            pos_build[:] = pos
+            b_pos_build[:] = b_pos
+            b_axis_build[:] = b_axis
+            counters[C_REBUILDS] += 1
+        counters[C_BROKEN] += compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
+                                             start, nbr, hist, rhist, wstart, wid, whist, wrhist,
+                                             p_point, p_normal, p_mat,
+                                             b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
+                                             bonds_ij, bonds_par, bonds_state, bonds_broken,
+                                             e_eff, g_eff, beta, mu, mu_r, coh,
+                                             rolling_model, eta_r, dt, f_buf, t_buf, wall_buf)
+        reduce_buffers(f_buf, t_buf, wall_buf, force, torque, wall_out)
+        nbad = _kick_check(dt, gravity, damp_factor, vel, omega, force, torque, inv_mass, inv_inertia,
+                           pos, domain_lo, domain_hi, v_max, bad)
+        _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
+                          b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
+        _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)
+        counters[C_STEPS] += 1
+        if nbad > 0:
+            for i in range(bad.shape[0]):
+                if bad[i] != 0:
+                    counters[C_STATUS] = bad[i]
+                    counters[C_INDEX] = i
+                    break
+            break
+    return start, nbr, hist, rhist, wstart, wid, whist, wrhist

@@ -1,0 +1,564 @@
+"""The :class:`Simulation`: particle state, walls, bodies, bonds and the run loop.
+
+The state lives in flat numpy arrays (SI units) that the compiled kernels update in place:
+
+=====================  =========  ==========================================================
+``positions``          (N, 3)     sphere centres [m]
+``velocities``         (N, 3)     [m/s]
+``angular_velocities`` (N, 3)     [rad/s]
+``forces, torques``    (N, 3)     contact + bond loads at the current time [N, N m]
+``radii``              (N,)       [m]
+``masses``             (N,)       from the material density, 4/3 pi r^3 rho [kg]
+``materials_index``    (N,)       material of each sphere
+``fixed``              (N,)       True for spheres held in place (zero inverse mass)
+=====================  =========  ==========================================================
+
+The run loop (:meth:`Simulation.run`) advances in compiled chunks between observer calls.
+An observer is any callable ``f(sim)`` registered with :meth:`Simulation.add_observer` to be
+called every ``every`` steps; the engine knows no file format (probes, progress lines and
+recorders live with their users, see :mod:`tiresnow.dem.observers`).
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+
+import numba
+import numpy as np
+
+from . import integrator as _int
+from .bodies import RigidBody, as_table
+from .bonds import BondModel, bond_critical_timestep, find_bond_pairs, make_bonds
+from .contact import ROLLING_MODELS
+from .forces import allocate_buffers, compute_forces, reduce_buffers
+from .materials import Material, contact_table, rayleigh_timestep
+from .neighbors import build_pair_list, build_wall_list, empty_lists, pad_start
+
+__all__ = ["Simulation", "HealthError", "BodyView"]
+
+
+class HealthError(RuntimeError):
+    """A run became unphysical (NaN/inf, runaway speed, particle outside the domain)."""
+
+
+_STATUS_TEXT = {
+    _int.STATUS_NONFINITE: "non-finite position or velocity (NaN/inf)",
+    _int.STATUS_SPEED: "speed above v_max",
+    _int.STATUS_DOMAIN: "particle left the domain box",
+}
+
+
+def _vec3(value, name):
+    arr = np.asarray(value, dtype=float).reshape(-1)
+    if arr.shape != (3,) or not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name}: need three finite numbers, got {value!r}")
+    return arr
+
+
+class Simulation:
+    """A DEM simulation of spheres, planes, rigid bodies and parallel bonds.
+
+    Args:
+        materials: list of :class:`Material`; spheres, planes and bodies refer to them by index.
+        gravity: acceleration (3,) [m/s^2].
+        dt: time step [s]; ``None`` -> ``dt_fraction`` times the stable limit (see
+            :meth:`stable_timestep`). A dt above the stable limit is refused at the first run.
+        dt_fraction: fraction of the stable limit used when ``dt`` is None (default 0.2).
+        rolling_model: "cdt" (EDEM default), "epsd" (LIGGGHTS epsd2/epsd) or "none".
+        rolling_damping: EPSD rolling dashpot ratio eta_r [-] in [0, 1] (0: epsd2).
+        interactions: pair overrides ``{(i, j): {"friction": ..., ...}}`` (see ``contact_table``).
+        skin: Verlet skin [m]; default 0.2 of the largest radius.
+        body_skin: skin for rigid-body contacts [m]; default max(skin, largest radius).
+        domain: ``(lo, hi)`` box [m]; a particle leaving it stops the run. Default: the box of the
+            particles at the first run, enlarged by its own size plus 10 radii on every side.
+        v_max: speed above which a particle is reported as runaway [m/s].
+        background_damping: viscous damping rate c [1/s] on all sphere velocities,
+            v <- v exp(-c dt) each step; 0 (default) for physics, > 0 only to settle a bed faster.
+        n_chunks: number of static work chunks of the force loop (default: numba's thread
+            count). Results are bit-identical for a given ``n_chunks``, whatever the thread count.
+    """
+
+    def __init__(self, materials, gravity=(0.0, 0.0, -9.81), dt=None, *, dt_fraction=0.2,
+                 rolling_model="cdt", rolling_damping=0.3, interactions=None, skin=None, body_skin=None, domain=None,
+                 v_max=50.0, background_damping=0.0, n_chunks=None):
+        self.materials = list(materials)
+        for k, m in enumerate(self.materials):
+            if not isinstance(m, Material):
+                raise TypeError(f"materials[{k}] must be a tiresnow.dem.Material")
+        self.table = contact_table(self.materials, interactions)
+        self.gravity = _vec3(gravity, "gravity")
+        if rolling_model not in ROLLING_MODELS:
+            raise ValueError(f"rolling_model must be one of {sorted(ROLLING_MODELS)}, got {rolling_model!r}")
+        self.rolling_model = rolling_model
+        if not 0 <= rolling_damping <= 1:
+            raise ValueError(f"rolling_damping must be in [0, 1], got {rolling_damping!r}")
+        self.rolling_damping = float(rolling_damping)
+        if dt is not None and not (dt > 0 and math.isfinite(dt)):
+            raise ValueError(f"dt must be > 0 seconds, got {dt!r}")
+        if not (0 < dt_fraction <= 1):
+            raise ValueError(f"dt_fraction must be in (0, 1], got {dt_fraction!r}")
+        self._dt_user = dt
+        self.dt_fraction = dt_fraction
+        self._dt = None
+        for key, val in (("skin", skin), ("body_skin", body_skin)):
+            if val is not None and not val > 0:
+                raise ValueError(f"{key} must be > 0 metres, got {val!r}")
+        self._skin = skin
+        self._body_skin = body_skin
+        self.domain = None if domain is None else (_vec3(domain[0], "domain[0]"), _vec3(domain[1], "domain[1]"))
+        if not v_max > 0:
+            raise ValueError(f"v_max must be > 0 m/s, got {v_max!r}")
+        self.v_max = float(v_max)
+        if not background_damping >= 0:
+            raise ValueError(f"background_damping must be >= 0 1/s, got {background_damping!r}")
+        self.background_damping = float(background_damping)
+        self.n_chunks = int(n_chunks or numba.get_num_threads())
+        self.time = 0.0
+        self.step_count = 0
+        self.n_rebuilds = 0
+        self.bonds_broken_total = 0
+        self._observers = []
+        self._run_end = None
+
+        self.positions = np.zeros((0, 3))
+        self.velocities = np.zeros((0, 3))
+        self.angular_velocities = np.zeros((0, 3))
+        self.forces = np.zeros((0, 3))
+        self.torques = np.zeros((0, 3))
+        self.radii = np.zeros(0)
+        self.masses = np.zeros(0)
+        self.materials_index = np.zeros(0, dtype=np.int64)
+        self.fixed = np.zeros(0, dtype=bool)
+
+        self._p_point = np.zeros((0, 3))
+        self._p_normal = np.zeros((0, 3))
+        self._p_mat = np.zeros(0, dtype=np.int64)
+
+        self.bodies: list[RigidBody] = []
+        self._b = None  # body arrays, built by _pack_bodies
+
+        self.bond_model = None
+        self.bonds_ij = np.zeros((0, 2), dtype=np.int64)
+        self.bonds_par = np.zeros((0, 7))
+        self.bonds_state = np.zeros((0, 9))
+        self.bonds_broken = np.zeros(0, dtype=np.uint8)
+
+        self._lists = None      # (start, nbr, hist, rhist, wstart, wid, whist, wrhist)
+        self._needs_rebuild = True
+        self._forces_valid = False
+
+    # ------------------------------------------------------------------ building
+    def add_spheres(self, positions, radii, material=0, velocities=None, angular_velocities=None,
+                    fixed=False):
+        """Add spheres; returns their indices (an int array).
+
+        Args:
+            positions: (K, 3) centres [m].
+            radii: scalar or (K,) radii [m], > 0.
+            material: material index (scalar or (K,)).
+            velocities, angular_velocities: (K, 3) initial values [m/s, rad/s] (default 0).
+            fixed: held in place (infinite mass), scalar or (K,).
+        """
+        pos = np.asarray(positions, dtype=float).reshape(-1, 3)
+        k = len(pos)
+        rad = np.broadcast_to(np.asarray(radii, dtype=float), (k,)).copy()
+        mat = np.broadcast_to(np.asarray(material, dtype=np.int64), (k,)).copy()
+        if not np.all(np.isfinite(pos)):
+            raise ValueError("positions: must be finite")
+        if not np.all(rad > 0):
+            raise ValueError("radii: must be > 0 metres")
+        if np.any((mat < 0) | (mat >= len(self.materials))):
+            raise ValueError(f"material: index must be in [0, {len(self.materials) - 1}]")
+        vel = np.zeros((k, 3)) if velocities is None else np.asarray(velocities, float).reshape(k, 3)
+        ang = np.zeros((k, 3)) if angular_velocities is None else np.asarray(angular_velocities, float).reshape(k, 3)
+        dens = np.array([self.materials[m].density for m in mat])
+        n0 = len(self.radii)
+        self.positions = np.concatenate([self.positions, pos])
+        self.velocities = np.concatenate([self.velocities, vel])
+        self.angular_velocities = np.concatenate([self.angular_velocities, ang])
+        self.forces = np.concatenate([self.forces, np.zeros((k, 3))])
+        self.torques = np.concatenate([self.torques, np.zeros((k, 3))])
+        self.radii = np.concatenate([self.radii, rad])
+        self.masses = np.concatenate([self.masses, 4.0 / 3.0 * np.pi * rad**3 * dens])
+        self.materials_index = np.concatenate([self.materials_index, mat])
+        self.fixed = np.concatenate([self.fixed, np.broadcast_to(np.asarray(fixed, bool), (k,))])
+        self._invalidate(particles_changed=True)
+        return np.arange(n0, n0 + k)
+
+    def add_plane(self, point, normal, material=0):
+        """Add an infinite wall through ``point`` whose unit ``normal`` points into the domain."""
+        p = _vec3(point, "point")
+        nrm = _vec3(normal, "normal")
+        if not np.linalg.norm(nrm) > 0:
+            raise ValueError("normal: must be a non-zero vector")
+        if not 0 <= material < len(self.materials):
+            raise ValueError(f"material: index must be in [0, {len(self.materials) - 1}]")
+        if self.bodies:
+            raise ValueError("add_plane: add planes before rigid bodies (walls are indexed planes first)")
+        self._p_point = np.vstack([self._p_point, p])
+        self._p_normal = np.vstack([self._p_normal, nrm / np.linalg.norm(nrm)])
+        self._p_mat = np.append(self._p_mat, material)
+        self._invalidate()
+        return len(self._p_mat) - 1
+
+    def add_body(self, body: RigidBody):
+        """Add a rigid body; returns its index (see :meth:`body`)."""
+        if not isinstance(body, RigidBody):
+            raise TypeError("add_body: need a tiresnow.dem.RigidBody")
+        if not 0 <= body.material < len(self.materials):
+            raise ValueError(f"body.material: index must be in [0, {len(self.materials) - 1}]")
+        self.bodies.append(body)
+        self._pack_bodies(new=body)
+        self._invalidate()
+        return len(self.bodies) - 1
+
+    def add_bonds(self, model: BondModel, pairs=None):
+        """Glue parallel bonds between touching spheres (or the given ``pairs``); returns their count.
+
+        Pairs default to every listed neighbour pair whose surface gap is below
+        ``model.gap_tolerance * min(r_i, r_j)``. Existing bonds are kept.
+        """
+        if not isinstance(model, BondModel):
+            raise TypeError("add_bonds: need a tiresnow.dem.BondModel")
+        if pairs is None:
+            self._ensure_lists()
+            start, nbr = self._lists[0], self._lists[1]
+            pairs = find_bond_pairs(self.positions, self.radii, model.gap_tolerance, start, nbr)
+        ij, par, state, broken = make_bonds(pairs, self.positions, self.radii, model)
+        self.bond_model = model
+        self.bonds_ij = np.concatenate([self.bonds_ij, ij])
+        self.bonds_par = np.concatenate([self.bonds_par, par])
+        self.bonds_state = np.concatenate([self.bonds_state, state])
+        self.bonds_broken = np.concatenate([self.bonds_broken, broken])
+        if self._dt is not None:
+            self._check_dt(self._dt)
+        self._forces_valid = False
+        return len(ij)
+
+    def add_observer(self, callback, every):
+        """Call ``callback(sim)`` every ``every`` steps (> 0) during :meth:`run`."""
+        every = int(every)
+        if every < 1:
+            raise ValueError(f"every: must be >= 1 step, got {every}")
+        self._observers.append([callback, every, self.step_count + every])
+        return callback
+
+    def remove_observer(self, callback):
+        self._observers = [o for o in self._observers if o[0] is not callback]
+
+    # ------------------------------------------------------------------ time step
+    def rayleigh_timestep(self):
+        """Smallest Rayleigh time step over the spheres [s] (see ``rayleigh_timestep``)."""
+        if len(self.radii) == 0:
+            raise ValueError("rayleigh_timestep: no spheres")
+        return min(rayleigh_timestep(r, self.materials[m])
+                   for r, m in {(float(r), int(m)) for r, m in zip(self.radii, self.materials_index)})
+
+    def stable_timestep(self):
+        """The largest time step tiresnow accepts [s]:
+
+            dt_max = min(T_R, 1 / omega_bond,max)
+
+        T_R the smallest Rayleigh step (Hertz contacts are stable well past it for the overlaps
+        of a sane run), omega_bond,max the stiffest bond oscillator (velocity Verlet needs
+        omega dt < 2; a factor 2 is kept as margin).
+        """
+        return min(self.rayleigh_timestep(),
+                   bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii))
+
+    def _check_dt(self, dt):
+        limit = self.stable_timestep()
+        if dt > limit:
+            raise ValueError(f"dt={dt:.3e} s exceeds the stable limit {limit:.3e} s "
+                             f"(min of the Rayleigh step {self.rayleigh_timestep():.3e} s and the bond limit)")
+
+    @property
+    def dt(self):
+        """Time step [s] (resolved at the first run when not given)."""
+        if self._dt is None:
+            self._dt = self._dt_user if self._dt_user is not None else self.dt_fraction * self.stable_timestep()
+            self._check_dt(self._dt)
+        return self._dt
+
+    @property
+    def skin(self):
+        return self._skin if self._skin is not None else 0.2 * float(self.radii.max())
+
+    @property
+    def body_skin(self):
+        return self._body_skin if self._body_skin is not None else max(self.skin, float(self.radii.max()))
+
+    # ------------------------------------------------------------------ bodies
+    def _pack_bodies(self, new=None):
+        """(Re)build the padded body arrays the kernels read, keeping the current body states."""
+        nb = len(self.bodies)
+        old = self._b
+        kv = max([len(b._tables["velocity"][0]) for b in self.bodies] + [1])
+        kl = max([len(b._tables["load"][0]) for b in self.bodies] + [1])
+        a = {
+            "pos": np.zeros((nb, 3)), "rot": np.zeros((nb, 3, 3)), "axis": np.zeros((nb, 3)),
+            "vel": np.zeros((nb, 3)), "omega": np.zeros((nb, 3)), "geom": np.zeros((nb, 3)),
+            "mat": np.zeros(nb, dtype=np.int64), "inv_mass": np.zeros(nb), "inv_inertia": np.zeros((nb, 3)),
+            "free": np.zeros((nb, 6), dtype=np.bool_), "gravity": np.zeros(nb, dtype=np.bool_),
+            "vt_t": np.zeros((nb, kv)), "vt_v": np.zeros((nb, kv, 6)), "vt_n": np.ones(nb, dtype=np.int64),
+            "ld_t": np.zeros((nb, kl)), "ld_v": np.zeros((nb, kl, 6)), "ld_n": np.ones(nb, dtype=np.int64),
+        }
+        for k, body in enumerate(self.bodies):
+            if old is not None and k < len(old["pos"]) and body is not new:
+                for key in ("pos", "rot", "axis", "vel", "omega"):
+                    a[key][k] = old[key][k]
+            else:
+                a["pos"][k] = body.position
+                a["rot"][k] = body.rotation()
+                a["axis"][k] = a["rot"][k][:, 2]
+                vt = body._tables["velocity"]
+                a["vel"][k] = [np.interp(self.time, vt[0], vt[1][:, c]) for c in range(3)]
+                a["omega"][k] = [np.interp(self.time, vt[0], vt[1][:, c]) for c in range(3, 6)]
+            a["geom"][k] = (body.radius, body.half_width, body.edge_radius)
+            a["mat"][k] = body.material
+            a["inv_mass"][k] = 1.0 / body.mass
+            a["inv_inertia"][k] = 1.0 / np.asarray(body.inertia, float)
+            a["free"][k] = body.free
+            a["gravity"][k] = body.gravity
+            for name, (tt, vv) in (("vt", body._tables["velocity"]), ("ld", body._tables["load"])):
+                a[f"{name}_t"][k, : len(tt)] = tt
+                a[f"{name}_v"][k, : len(tt)] = vv
+                a[f"{name}_n"][k] = len(tt)
+        if old is not None and len(old["pos"]) == nb:
+            a["pos_build"], a["axis_build"] = old["pos_build"], old["axis_build"]
+        else:  # a new body: the lists are rebuilt before the next step anyway
+            a["pos_build"], a["axis_build"] = a["pos"].copy(), a["axis"].copy()
+        self._b = a
+
+    def body(self, index) -> "BodyView":
+        """A live view of rigid body ``index`` (pose, velocities, contact loads)."""
+        return BodyView(self, index)
+
+    def set_body_motion(self, index, *, free=None, velocity=None, load=None):
+        """Change which DOFs of a body are free, its velocity table and/or its load table.
+
+        Tables are as in :class:`RigidBody` (times are absolute simulation times [s]).
+        """
+        body = self.bodies[index]
+        if free is not None:
+            if len(free) != 6:
+                raise ValueError("free: need six booleans")
+            body.free = tuple(bool(f) for f in free)
+        if velocity is not None:
+            body.velocity = velocity
+            body._tables["velocity"] = as_table(velocity, "velocity")
+        if load is not None:
+            body.load = load
+            body._tables["load"] = as_table(load, "load")
+        self._pack_bodies()
+        b = self._b
+        # prescribed DOFs take their table value now
+        for c in range(6):
+            if not b["free"][index, c]:
+                val = _int._table(b["vt_t"][index], b["vt_v"][index], b["vt_n"][index], self.time, c)
+                (b["vel"] if c < 3 else b["omega"])[index, c % 3] = val
+
+    # ------------------------------------------------------------------ lists and forces
+    def _invalidate(self, particles_changed=False):
+        if particles_changed and self._lists is not None:
+            n = len(self.radii)
+            start, nbr, hist, rhist, wstart, wid, whist, wrhist = self._lists
+            self._lists = (pad_start(start, n), nbr, hist, rhist, pad_start(wstart, n), wid, whist, wrhist)
+        self._needs_rebuild = True
+        self._forces_valid = False
+
+    def _ensure_lists(self):
+        if self._lists is not None and not self._needs_rebuild:
+            return
+        if self._b is None:
+            self._pack_bodies()
+        rolling = self.rolling_model == "epsd"
+        old = self._lists
+        if old is None:
+            s0, n0, h0, r0 = empty_lists()
+            old = (s0, n0, h0, r0, s0, n0, h0, r0)
+        start, nbr, hist, rhist = build_pair_list(self.positions, self.radii, self.skin, rolling, *old[:4])
+        b = self._b
+        wlists = build_wall_list(self.positions, self.radii, self.skin, self.body_skin, rolling,
+                                 self._p_point, self._p_normal, b["pos"], b["axis"], b["geom"], *old[4:])
+        self._lists = (start, nbr, hist, rhist) + tuple(wlists)
+        self._pos_build = self.positions.copy()
+        b["pos_build"] = b["pos"].copy()
+        b["axis_build"] = b["axis"].copy()
+        self._needs_rebuild = False
+        self.n_rebuilds += 1
+
+    def _buffers(self):
+        nw = len(self._p_mat) + len(self.bodies)
+        bufs = getattr(self, "_bufs", None)
+        if bufs is None or bufs[0].shape[1] != len(self.radii) or bufs[2].shape[1] != nw:
+            self._bufs = allocate_buffers(len(self.radii), nw, self.n_chunks)
+            self.wall_loads = np.zeros((nw, 12))
+        return self._bufs
+
+    def _table_args(self):
+        t = self.table
+        return (t.e_eff, t.g_eff, t.beta, t.friction, t.rolling_friction, t.cohesion)
+
+    def _inv(self):
+        inv_mass = np.where(self.fixed, 0.0, 1.0 / self.masses)
+        inv_inertia = np.where(self.fixed, 0.0, 1.0 / (0.4 * self.masses * self.radii**2))
+        return inv_mass, inv_inertia
+
+    def _compute_forces_now(self):
+        """Evaluate the loads at the current state (used once before the first step)."""
+        self._ensure_lists()
+        b = self._b
+        f_buf, t_buf, w_buf = self._buffers()
+        inv_mass, inv_inertia = self._inv()
+        self.bonds_broken_total += compute_forces(
+            self.positions, self.velocities, self.angular_velocities, self.radii, inv_mass, inv_inertia,
+            self.materials_index, *self._lists, self._p_point, self._p_normal, self._p_mat,
+            b["pos"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"],
+            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
+            *self._table_args(), ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.dt,
+            f_buf, t_buf, w_buf)
+        reduce_buffers(f_buf, t_buf, w_buf, self.forces, self.torques, self.wall_loads)
+        self._forces_valid = True
+
+    # ------------------------------------------------------------------ running
+    def _resolve_domain(self):
+        if self.domain is None:
+            lo, hi = self.positions.min(axis=0), self.positions.max(axis=0)
+            pad = (hi - lo) + 10.0 * self.radii.max()
+            self.domain = (lo - pad, hi + pad)
+
+    def run(self, duration):
+        """Advance the simulation by ``duration`` seconds (rounded to whole steps)."""
+        if not (duration >= 0 and math.isfinite(duration)):
+            raise ValueError(f"duration must be >= 0 seconds, got {duration!r}")
+        self.run_steps(int(round(duration / self.dt)))
+
+    def run_steps(self, nsteps):
+        """Advance by ``nsteps`` time steps, calling the observers on their schedule."""
+        if len(self.radii) == 0:
+            raise ValueError("run: no spheres in the simulation")
+        dt = self.dt
+        self._resolve_domain()
+        if not self._forces_valid:
+            self._compute_forces_now()
+        target = self.step_count + int(nsteps)
+        self._run_end = (target, _time.perf_counter(), self.step_count)
+        inv_mass, inv_inertia = self._inv()
+        damp = math.exp(-self.background_damping * dt)
+        disp2 = np.zeros(len(self.radii))
+        bad = np.zeros(len(self.radii), dtype=np.int64)
+        f_buf, t_buf, w_buf = self._buffers()
+        while self.step_count < target:
+            chunk_end = min([target] + [o[2] for o in self._observers])
+            n = chunk_end - self.step_count
+            if n > 0:
+                self._advance(n, dt, damp, inv_mass, inv_inertia, disp2, bad, f_buf, t_buf, w_buf)
+            for obs in self._observers:
+                if obs[2] <= self.step_count:
+                    obs[2] = self.step_count + obs[1]
+                    obs[0](self)
+
+    def _advance(self, n, dt, damp, inv_mass, inv_inertia, disp2, bad, f_buf, t_buf, w_buf):
+        if self._needs_rebuild:
+            self._ensure_lists()
+        b = self._b
+        counters = np.zeros(5, dtype=np.int64)
+        lists = _int.advance(
+            n, dt, self.time, self.gravity, damp, self.skin, self.body_skin, ROLLING_MODELS[self.rolling_model],
+            self.rolling_damping,
+            self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
+            self.radii, inv_mass, inv_inertia, self.materials_index, self._pos_build, disp2, bad,
+            *self._lists, self._p_point, self._p_normal, self._p_mat,
+            b["pos"], b["rot"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"], b["inv_mass"],
+            b["inv_inertia"], b["free"], b["gravity"], b["vt_t"], b["vt_v"], b["vt_n"],
+            b["ld_t"], b["ld_v"], b["ld_n"], b["pos_build"], b["axis_build"],
+            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
+            *self._table_args(), f_buf, t_buf, w_buf, self.wall_loads,
+            self.domain[0], self.domain[1], self.v_max, counters)
+        self._lists = lists
+        done = int(counters[_int.C_STEPS])
+        self.step_count += done
+        self.time += done * dt
+        self.n_rebuilds += int(counters[_int.C_REBUILDS])
+        self.bonds_broken_total += int(counters[_int.C_BROKEN])
+        status = int(counters[_int.C_STATUS])
+        if status != _int.STATUS_OK:
+            i = int(counters[_int.C_INDEX])
+            raise HealthError(
+                f"DEM health check failed at t={self.time:.6g} s (step {self.step_count}): "
+                f"{_STATUS_TEXT[status]} for particle {i} at x={self.positions[i].tolist()}, "
+                f"v={self.velocities[i].tolist()} (v_max={self.v_max} m/s, domain={self.domain[0].tolist()}"
+                f"..{self.domain[1].tolist()}); dt={dt:.3e} s")
+
+    # ------------------------------------------------------------------ measurements
+    @property
+    def n_particles(self):
+        return len(self.radii)
+
+    @property
+    def n_bonds_intact(self):
+        return int(len(self.bonds_broken) - self.bonds_broken.sum())
+
+    def progress(self):
+        """(steps done in the current run, steps in it, wall seconds since it began)."""
+        if self._run_end is None:
+            return 0, 0, 0.0
+        target, t0, s0 = self._run_end
+        return self.step_count - s0, target - s0, _time.perf_counter() - t0
+
+    def plane_load(self, index):
+        """Contact force (3,) [N] that the spheres exert on plane ``index`` at the current time."""
+        if not self._forces_valid:
+            self._compute_forces_now()
+        return self.wall_loads[index, 0:3].copy()
+
+    def neighbor_count(self):
+        """Number of entries of the pair list (a memory and cost figure)."""
+        self._ensure_lists()
+        return int(self._lists[0][-1])
+
+    def memory_bytes(self):
+        """Bytes held by the particle state, lists, histories, bonds and buffers."""
+        arrays = [self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
+                  self.radii, self.masses, self.materials_index, self.fixed, self.bonds_ij,
+                  self.bonds_par, self.bonds_state, self.bonds_broken, getattr(self, "_pos_build", np.zeros(0))]
+        arrays += list(self._lists or ()) + list(getattr(self, "_bufs", ()))
+        return int(sum(a.nbytes for a in arrays)) + 2 * 8 * 4 * self.n_particles  # + run scratch (disp2, bad, inv)
+
+
+class BodyView:
+    """Live view of a rigid body in a :class:`Simulation` (all SI, world frame).
+
+    Attributes (read-only unless noted): ``position`` (3,) [m]; ``rotation`` (3, 3) local->world;
+    ``axis`` (3,); ``velocity`` (3,) [m/s]; ``angular_velocity`` (3,) [rad/s];
+    ``contact_force`` / ``contact_torque`` (3,) the particles' loads on the body [N, N m] (torque
+    about its centre); ``normal_force`` / ``tangential_force`` (3,) the sums of the normal and
+    the tangential parts of those contact forces [N].
+    """
+
+    def __init__(self, sim, index):
+        self._sim = sim
+        self._k = index
+
+    def _row(self):
+        sim = self._sim
+        if not sim._forces_valid and sim.n_particles:
+            sim._compute_forces_now()
+        return sim.wall_loads[len(sim._p_mat) + self._k] if hasattr(sim, "wall_loads") else np.zeros(12)
+
+    position = property(lambda s: s._sim._b["pos"][s._k].copy())
+    rotation = property(lambda s: s._sim._b["rot"][s._k].copy())
+    axis = property(lambda s: s._sim._b["axis"][s._k].copy())
+    velocity = property(lambda s: s._sim._b["vel"][s._k].copy())
+    angular_velocity = property(lambda s: s._sim._b["omega"][s._k].copy())
+    contact_force = property(lambda s: s._row()[0:3].copy())
+    contact_torque = property(lambda s: s._row()[3:6].copy())
+    normal_force = property(lambda s: s._row()[6:9].copy())
+    tangential_force = property(lambda s: s._row()[9:12].copy())
+
+    def move_to(self, position):
+        """Place the body's centre at ``position`` [m] (between runs; e.g. before a drop)."""
+        self._sim._b["pos"][self._k] = _vec3(position, "position")
+        self._sim._invalidate()
