@@ -130,7 +130,7 @@ def bond_critical_timestep(bonds_ij, bonds_par, masses, radii):
 
 
 @njit(inline="always", fastmath=FASTMATH, cache=True)
-def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_state,
+def bond_force(k, pos, vel, omega, radius, inv_mass, inv_inertia, bonds_ij, bonds_par, bonds_state,
                bonds_broken, dt, fb, tb):
     """Add bond ``k``'s loads to the force/torque buffers ``fb, tb``; return 1 if it broke."""
     i = bonds_ij[k, 0]
@@ -236,10 +236,7 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     st[8] = bz
     # dashpots (critical-damping ratio zeta on the axial, shear, twist and bending oscillators)
     m_eff = 1.0 / inv_sum
-    ii_i = 0.4 / (inv_i * ri * ri) if inv_i > 0.0 else 0.0
-    ii_j = 0.4 / (inv_j * rj * rj) if inv_j > 0.0 else 0.0
-    inv_rot = (1.0 / ii_i if ii_i > 0.0 else 0.0) + (1.0 / ii_j if ii_j > 0.0 else 0.0)
-    i_eff = 1.0 / inv_rot
+    i_eff = 1.0 / (inv_inertia[i] + inv_inertia[j])
     cn = 2.0 * zeta * math.sqrt(kn * area * m_eff)
     cs = 2.0 * zeta * math.sqrt(ks * area * m_eff)
     cb = 2.0 * zeta * math.sqrt(kn * inertia * i_eff)

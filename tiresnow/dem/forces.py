@@ -224,14 +224,15 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
         for k in range(k0, k1):
             if bonds_broken[k]:
                 continue
-            broken_now += bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par,
+            broken_now += bond_force(k, pos, vel, omega, radius, inv_mass, inv_inertia, bonds_ij, bonds_par,
                                      bonds_state, bonds_broken, dt, fb, tb)
     return broken_now
 
 
 @njit(fastmath=FASTMATH, cache=True, parallel=True)
-def reduce_buffers(f_buf, t_buf, wall_buf, force, torque, wall_out):
-    """Sum the per-thread buffers in thread order into ``force``, ``torque``, ``wall_out``."""
+def reduce_buffers(f_buf, t_buf, wall_buf, ext_force, force, torque, wall_out):
+    """Sum the per-thread buffers in thread order into ``force``, ``torque``, ``wall_out``;
+    ``ext_force`` (N, 3) [N] is added to the spheres' forces."""
     nt = f_buf.shape[0]
     n = force.shape[0]
     for i in prange(n):
@@ -241,7 +242,7 @@ def reduce_buffers(f_buf, t_buf, wall_buf, force, torque, wall_out):
             for t in range(nt):
                 sf += f_buf[t, i, c]
                 st += t_buf[t, i, c]
-            force[i, c] = sf
+            force[i, c] = sf + ext_force[i, c]
             torque[i, c] = st
     wall_out[:] = 0.0
     for t in range(nt):

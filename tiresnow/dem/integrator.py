@@ -176,7 +176,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
             b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, b_pos_build, b_axis_build,
             bonds_ij, bonds_par, bonds_state, bonds_broken,
             e_eff, g_eff, beta, mu, mu_r, coh,
-            f_buf, t_buf, wall_buf, wall_out,
+            f_buf, t_buf, wall_buf, wall_out, ext_force,
             domain_lo, domain_hi, v_max, counters):
     """Run ``nsteps`` velocity-Verlet steps from time ``t0`` (see module docstring).
 
@@ -213,7 +213,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                                              bonds_ij, bonds_par, bonds_state, bonds_broken,
                                              e_eff, g_eff, beta, mu, mu_r, coh,
                                              rolling_model, eta_r, dt, f_buf, t_buf, wall_buf)
-        reduce_buffers(f_buf, t_buf, wall_buf, force, torque, wall_out)
+        reduce_buffers(f_buf, t_buf, wall_buf, ext_force, force, torque, wall_out)
         nbad = _kick_check(dt, gravity, damp_factor, vel, omega, force, torque, inv_mass, inv_inertia,
                            pos, domain_lo, domain_hi, v_max, bad)
         _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,

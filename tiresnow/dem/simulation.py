@@ -6,7 +6,8 @@ The state lives in flat numpy arrays (SI units) that the compiled kernels update
 ``positions``          (N, 3)     sphere centres [m]
 ``velocities``         (N, 3)     [m/s]
 ``angular_velocities`` (N, 3)     [rad/s]
-``forces, torques``    (N, 3)     contact + bond loads at the current time [N, N m]
+``forces, torques``    (N, 3)     contact + bond + external loads at the current time [N, N m]
+``external_forces``    (N, 3)     applied forces, set by the user between runs [N]
 ``radii``              (N,)       [m]
 ``masses``             (N,)       from the material density, 4/3 pi r^3 rho [kg]
 ``materials_index``    (N,)       material of each sphere
@@ -125,6 +126,7 @@ class Simulation:
         self.velocities = np.zeros((0, 3))
         self.angular_velocities = np.zeros((0, 3))
         self.forces = np.zeros((0, 3))
+        self.external_forces = np.zeros((0, 3))
         self.torques = np.zeros((0, 3))
         self.radii = np.zeros(0)
         self.masses = np.zeros(0)
@@ -178,6 +180,7 @@ class Simulation:
         self.velocities = np.concatenate([self.velocities, vel])
         self.angular_velocities = np.concatenate([self.angular_velocities, ang])
         self.forces = np.concatenate([self.forces, np.zeros((k, 3))])
+        self.external_forces = np.concatenate([self.external_forces, np.zeros((k, 3))])
         self.torques = np.concatenate([self.torques, np.zeros((k, 3))])
         self.radii = np.concatenate([self.radii, rad])
         self.masses = np.concatenate([self.masses, 4.0 / 3.0 * np.pi * rad**3 * dens])
@@ -419,7 +422,7 @@ class Simulation:
             self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
             *self._table_args(), ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.dt,
             f_buf, t_buf, w_buf)
-        reduce_buffers(f_buf, t_buf, w_buf, self.forces, self.torques, self.wall_loads)
+        reduce_buffers(f_buf, t_buf, w_buf, self.external_forces, self.forces, self.torques, self.wall_loads)
         self._forces_valid = True
 
     # ------------------------------------------------------------------ running
@@ -475,7 +478,7 @@ class Simulation:
             b["inv_inertia"], b["free"], b["gravity"], b["vt_t"], b["vt_v"], b["vt_n"],
             b["ld_t"], b["ld_v"], b["ld_n"], b["pos_build"], b["axis_build"],
             self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
-            *self._table_args(), f_buf, t_buf, w_buf, self.wall_loads,
+            *self._table_args(), f_buf, t_buf, w_buf, self.wall_loads, self.external_forces,
             self.domain[0], self.domain[1], self.v_max, counters)
         self._lists = lists
         done = int(counters[_int.C_STEPS])
