@@ -2,7 +2,8 @@
 
 OpenMP is preferred as threading layer: measured on the 2-core target machine it scales to
 1.8x on two threads where TBB reached 1.5x. ``FASTMATH`` allows re-association and FMA
-contraction but keeps NaN/inf semantics, so the health checks are not optimised away.
+contraction in the force loops; the health check is compiled without it, because LLVM folded
+``isfinite`` away under re-association (seen here, caught by ``tests/dem/test_simulation.py``).
 """
 
 import numba
@@ -10,7 +11,7 @@ import numba
 numba.config.THREADING_LAYER_PRIORITY = ["omp", "tbb", "workqueue"]
 
 FASTMATH = {"reassoc", "contract", "arcp", "nsz"}
-"""LLVM fast-math flags for the hot loops (no ``nnan``/``ninf``: isfinite must stay honest)."""
+"""LLVM fast-math flags for the force loops (never for code that tests for NaN/inf)."""
 
 njit = numba.njit
 prange = numba.prange

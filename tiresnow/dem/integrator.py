@@ -123,7 +123,7 @@ def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inert
         disp2[i] = dx * dx + dy * dy + dz * dz
 
 
-@njit(fastmath=FASTMATH, cache=True, parallel=True)
+@njit(cache=True, parallel=True)  # no fast-math: LLVM folded isfinite() away under reassoc
 def _kick_check(dt, gravity, damp_factor, vel, omega, force, torque, inv_mass, inv_inertia, pos,
                 domain_lo, domain_hi, v_max, bad):
     """Second half-kick, optional background damping, and the health check (``bad[i]`` = code)."""

@@ -1,0 +1,196 @@
+"""Settled, sintered snow beds: build, measure, save and load.
+
+:func:`pack_bed` makes a bed of spheres in a box with a floor at z = 0:
+
+1. insert spheres without overlap on a jittered lattice (radius uniform in r (1 +- spread)),
+   filling ``fill_ratio`` times the target height;
+2. settle under gravity (contacts with the material's own cohesion, so cohesive snow forms a
+   looser skeleton than the ~0.6 of cohesionless spheres) until the mean speed falls below
+   ``settle_speed``;
+3. trim every sphere reaching above the target height, settle again;
+4. glue parallel bonds between touching spheres (the sintered necks).
+
+The spheres are stored in cell order (sorted along z, y, x cells of one diameter) so that
+neighbours are close in memory. Same arguments and seed => the same bed, bit for bit, for a
+given ``n_chunks``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field, replace
+
+import numpy as np
+
+from .bonds import BondModel
+from .materials import Material
+from .quantities import kinetic_energy
+from .simulation import Simulation
+
+__all__ = ["Bed", "pack_bed", "load_bed", "box_walls"]
+
+
+@dataclass
+class Bed:
+    """A settled bed (SI). ``bond_pairs`` (B, 2) are the sphere pairs glued at bonding time."""
+
+    positions: np.ndarray
+    radii: np.ndarray
+    size: tuple            # (length_x, width_y) [m]
+    height: float          # target depth [m]
+    material: Material
+    bond_pairs: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), dtype=np.int64))
+    bond_model: BondModel | None = None
+    seed: int = 0
+    settle_time: float = 0.0   # simulated time spent settling [s]
+
+    @property
+    def n_particles(self):
+        return len(self.radii)
+
+    @property
+    def surface_height(self):
+        """Mean height of the top layer's sphere tops [m] (the undisturbed snow surface)."""
+        top = self.positions[:, 2] + self.radii
+        return float(np.mean(np.sort(top)[-max(1, int(0.02 * len(top))):]))
+
+    def packing_fraction(self):
+        """Solid fraction of the box 0..size x 0..surface_height [-] (sphere volumes / box volume)."""
+        vol = 4.0 / 3.0 * np.pi * (self.radii**3).sum()
+        return float(vol / (self.size[0] * self.size[1] * self.surface_height))
+
+    def bulk_density(self):
+        """Bulk density rho_bulk = packing fraction * grain density [kg/m^3]."""
+        return self.packing_fraction() * self.material.density
+
+    def add_to(self, sim: Simulation, material=0, walls=True, wall_material=None, offset=(0.0, 0.0, 0.0)):
+        """Put this bed into ``sim``: spheres, the box walls (floor + 4 sides), intact bonds.
+
+        Returns the sphere indices. Bonds are re-glued at their stored pairs with zero initial load.
+        """
+        idx = sim.add_spheres(self.positions + np.asarray(offset), self.radii, material=material)
+        if walls:
+            box_walls(sim, self.size, material if wall_material is None else wall_material, offset)
+        if self.bond_model is not None and len(self.bond_pairs):
+            sim.add_bonds(self.bond_model, pairs=self.bond_pairs + idx[0])
+        return idx
+
+    def save(self, path):
+        """Write the bed to ``path`` (npz with a JSON metadata record)."""
+        meta = {"size": list(self.size), "height": self.height, "material": asdict(self.material),
+                "bond_model": None if self.bond_model is None else asdict(self.bond_model),
+                "seed": self.seed, "settle_time": self.settle_time}
+        with open(path, "wb") as fh:
+            np.savez_compressed(fh, positions=self.positions, radii=self.radii,
+                                bond_pairs=self.bond_pairs, meta=np.array(json.dumps(meta)))
+
+
+def load_bed(path) -> Bed:
+    """Read a bed written by :meth:`Bed.save`."""
+    with np.load(path, allow_pickle=False) as data:
+        meta = json.loads(str(data["meta"]))
+        return Bed(positions=data["positions"], radii=data["radii"], size=tuple(meta["size"]),
+                   height=meta["height"], material=Material(**meta["material"]),
+                   bond_pairs=data["bond_pairs"],
+                   bond_model=None if meta["bond_model"] is None else BondModel(**meta["bond_model"]),
+                   seed=meta["seed"], settle_time=meta["settle_time"])
+
+
+def box_walls(sim, size, material=0, offset=(0.0, 0.0, 0.0)):
+    """Floor z = 0 and four side walls of a ``size = (lx, ly)`` box, normals pointing inwards."""
+    ox, oy, oz = offset
+    lx, ly = size
+    sim.add_plane((ox, oy, oz), (0, 0, 1), material)
+    sim.add_plane((ox, oy, oz), (1, 0, 0), material)
+    sim.add_plane((ox + lx, oy, oz), (-1, 0, 0), material)
+    sim.add_plane((ox, oy, oz), (0, 1, 0), material)
+    sim.add_plane((ox, oy + ly, oz), (0, -1, 0), material)
+
+
+def _cell_order(pos, cell):
+    keys = np.floor(pos / cell).astype(np.int64)
+    return np.lexsort((keys[:, 0], keys[:, 1], keys[:, 2]))
+
+
+def _settle(sim, settle_speed, max_time, chunk=0.01, progress=None):
+    """Run until the rms speed is below ``settle_speed`` [m/s] (or ``max_time``); returns time run."""
+    t0 = sim.time
+    n = sim.n_particles
+    while sim.time - t0 < max_time:
+        sim.run(chunk)
+        vrms = math.sqrt(2.0 * kinetic_energy(sim) / sim.masses.sum())
+        if progress:
+            progress(f"settling t={sim.time - t0:.3f} s  v_rms={vrms:.2e} m/s  N={n}")
+        if vrms < settle_speed:
+            break
+    return sim.time - t0
+
+
+def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, seed=0,
+             bond_model: BondModel | None = None, cohesion_while_forming=True, fill_ratio=1.25,
+             settle_speed=2e-3, max_settle_time=1.5, background_damping=10.0, rolling_model="cdt",
+             n_chunks=None, progress=None) -> Bed:
+    """Build a settled (optionally bonded) snow bed; see the module docstring.
+
+    Args:
+        size: (length_x, width_y) of the box [m].
+        height: target bed depth [m].
+        radius: mean sphere radius [m]; radii uniform in radius (1 +- radius_spread).
+        material: the snow grains.
+        seed: random seed of the radii and the lattice jitter.
+        bond_model: parallel bonds glued once the bed is settled (None: no bonds).
+        cohesion_while_forming: keep the material's SJKR cohesion on while settling (looser beds).
+        fill_ratio: height of the inserted lattice relative to ``height`` (> 1, trimmed after).
+        settle_speed: rms speed [m/s] below which the bed counts as settled.
+        max_settle_time: simulated-time cap of each settling stage [s].
+        background_damping: velocity damping rate [1/s] used only while settling (removed for
+            the rigs' runs; it speeds up settling and leaves the static state unchanged).
+    """
+    lx, ly = (float(s) for s in size)
+    if not (lx > 0 and ly > 0 and height > 0 and radius > 0):
+        raise ValueError("pack_bed: size, height and radius must be > 0 metres")
+    if not 0 <= radius_spread < 1:
+        raise ValueError(f"radius_spread must be in [0, 1), got {radius_spread}")
+    if height < 4 * radius or min(lx, ly) < 4 * radius:
+        raise ValueError(f"pack_bed: the box {lx}x{ly}x{height} m is under 2 diameters of r={radius} m")
+    rng = np.random.default_rng(seed)
+    rmax = radius * (1 + radius_spread)
+    pitch = 2.0 * rmax * 1.02
+    nx, ny = int(lx / pitch), int(ly / pitch)
+    nz = int(math.ceil(fill_ratio * height / pitch))
+    g = np.stack(np.meshgrid(np.arange(nx), np.arange(ny), np.arange(nz), indexing="ij"), -1).reshape(-1, 3)
+    radii = radius * (1 + radius_spread * rng.uniform(-1, 1, len(g)))
+    pos = (g + 0.5) * pitch
+    pos[:, 0] += (lx - nx * pitch) / 2
+    pos[:, 1] += (ly - ny * pitch) / 2
+    room = (pitch / 2 - radii)[:, None]
+    pos += room * rng.uniform(-1, 1, pos.shape)
+    order = _cell_order(pos, 2 * rmax)
+    pos, radii = pos[order], radii[order]
+
+    form_mat = material if cohesion_while_forming else replace(material, cohesion_energy_density=0.0)
+    domain = ((-0.1 * lx, -0.1 * ly, -0.5 * height), (1.1 * lx, 1.1 * ly, 3 * nz * pitch))
+
+    def new_sim(p, r):
+        sim = Simulation([form_mat], rolling_model=rolling_model, domain=domain,
+                         background_damping=background_damping, n_chunks=n_chunks)
+        sim.add_spheres(p, r)
+        box_walls(sim, (lx, ly))
+        return sim
+
+    sim = new_sim(pos, radii)
+    t_settle = _settle(sim, settle_speed, max_settle_time, progress=progress)
+    keep = sim.positions[:, 2] + sim.radii <= height
+    if keep.sum() == 0 or (sim.positions[:, 2] + sim.radii).max() < height:
+        raise ValueError(f"pack_bed: the settled bed is lower than height={height} m; raise fill_ratio")
+    pos, radii = sim.positions[keep], sim.radii[keep]
+    order = _cell_order(pos, 2 * rmax)
+    sim = new_sim(pos[order], radii[order])
+    t_settle += _settle(sim, settle_speed, max_settle_time, progress=progress)
+    pairs = np.zeros((0, 2), dtype=np.int64)
+    if bond_model is not None:
+        sim.add_bonds(bond_model)
+        pairs = sim.bonds_ij.copy()
+    return Bed(positions=sim.positions.copy(), radii=sim.radii.copy(), size=(lx, ly), height=float(height),
+               material=material, bond_pairs=pairs, bond_model=bond_model, seed=seed, settle_time=t_settle)
