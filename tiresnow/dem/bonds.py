@@ -129,7 +129,7 @@ def bond_critical_timestep(bonds_ij, bonds_par, masses, radii):
     return float(1.0 / omega.max())
 
 
-@njit(inline="always", fastmath=FASTMATH, cache=True)
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def bond_force(k, pos, vel, omega, radius, inv_mass, inv_inertia, bonds_ij, bonds_par, bonds_state,
                bonds_broken, dt, fb, tb):
     """Add bond ``k``'s loads to the force/torque buffers ``fb, tb``; return 1 if it broke."""

@@ -57,7 +57,7 @@ ROLLING_MODELS = {"none": ROLLING_NONE, "cdt": ROLLING_CDT, "epsd": ROLLING_EPSD
 _SQRT_5_6 = math.sqrt(5.0 / 6.0)
 
 
-@njit(inline="always", fastmath=FASTMATH, cache=True)
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k_coh, area,
                 vx, vy, vz, wx, wy, wz, dt, hist, rhist, k, rolling_model, i_eff, eta_r):
     """Force and rolling torque on body i for one contact (see module docstring).
@@ -189,7 +189,7 @@ def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k
     return (-fn * nx, -fn * ny, -fn * nz, ftx, fty, ftz, mrx, mry, mrz)
 
 
-@njit(inline="always", fastmath=FASTMATH, cache=True)
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def sphere_overlap_area(dist, ri, rj):
     """Area pi a^2 of the circle where two overlapping spheres intersect [m^2].
 
@@ -200,7 +200,7 @@ def sphere_overlap_area(dist, ri, rj):
     return math.pi * a2 if a2 > 0.0 else 0.0
 
 
-@njit(inline="always", fastmath=FASTMATH, cache=True)
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def wall_overlap_area(r, delta):
     """Area pi (2 r delta - delta^2) of a sphere's cap cut by a plane [m^2]."""
     return math.pi * delta * (2.0 * r - delta)

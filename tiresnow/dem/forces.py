@@ -22,7 +22,7 @@ from .geometry import plane_distance, rounded_cylinder_distance
 WALL_FIELDS = 12
 
 
-@njit(fastmath=FASTMATH, cache=True, parallel=True)
+@njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
 def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
                    start, nbr, hist, rhist,
                    wstart, wid, whist, wrhist,
@@ -31,7 +31,9 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
                    bonds_ij, bonds_par, bonds_state, bonds_broken,
                    e_eff, g_eff, beta, mu, mu_r, coh,
                    rolling_model, eta_r, dt, f_buf, t_buf, wall_buf):
-    """Fill the per-thread buffers with every contact and bond force (see module docstring).
+    """Add every contact and bond force to the per-chunk buffers (see module docstring).
+
+    ``f_buf`` and ``t_buf`` must be zero on entry (the reductions leave them so).
 
     Shapes: ``pos, vel, omega`` (N, 3); ``radius, inv_mass`` (N,); ``material`` (N,) int;
     ``start`` (N+1,) CSR offsets of the half neighbour list ``nbr`` (j > i) with histories
@@ -49,9 +51,7 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
         fb = f_buf[t]
         tb = t_buf[t]
         bb = wall_buf[t]
-        fb[:] = 0.0
-        tb[:] = 0.0
-        bb[:] = 0.0
+        bb[:] = 0.0  # (f_buf and t_buf come zeroed from the previous reduction)
         i0 = t * n // nt
         i1 = (t + 1) * n // nt
         for i in range(i0, i1):
@@ -71,9 +71,10 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
                 rs = ri + rj
                 d2 = dx * dx + dy * dy + dz * dz
                 if d2 >= rs * rs:
-                    hist[k, 0] = 0.0
-                    hist[k, 1] = 0.0
-                    hist[k, 2] = 0.0
+                    if hist[k, 0] != 0.0 or hist[k, 1] != 0.0 or hist[k, 2] != 0.0:
+                        hist[k, 0] = 0.0
+                        hist[k, 1] = 0.0
+                        hist[k, 2] = 0.0
                     if rolling_model == 2:
                         rhist[k, 0] = 0.0
                         rhist[k, 1] = 0.0
@@ -229,10 +230,11 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
     return broken_now
 
 
-@njit(fastmath=FASTMATH, cache=True, parallel=True)
+@njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
 def reduce_buffers(f_buf, t_buf, wall_buf, ext_force, force, torque, wall_out):
     """Sum the per-thread buffers in thread order into ``force``, ``torque``, ``wall_out``;
-    ``ext_force`` (N, 3) [N] is added to the spheres' forces."""
+    ``ext_force`` (N, 3) [N] is added to the spheres' forces. The sphere buffers are left
+    zeroed for the next :func:`compute_forces` (which only adds to them)."""
     nt = f_buf.shape[0]
     n = force.shape[0]
     for i in prange(n):
@@ -242,6 +244,8 @@ def reduce_buffers(f_buf, t_buf, wall_buf, ext_force, force, torque, wall_out):
             for t in range(nt):
                 sf += f_buf[t, i, c]
                 st += t_buf[t, i, c]
+                f_buf[t, i, c] = 0.0
+                t_buf[t, i, c] = 0.0
             force[i, c] = sf + ext_force[i, c]
             torque[i, c] = st
     wall_out[:] = 0.0

@@ -22,13 +22,13 @@ import math
 from ._numba import FASTMATH, njit
 
 
-@njit(inline="always", fastmath=FASTMATH, cache=True)
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def plane_distance(x, y, z, px, py, pz, nx, ny, nz):
     """Signed distance [m] of point (x, y, z) from the plane (positive on the normal's side)."""
     return (x - px) * nx + (y - py) * ny + (z - pz) * nz
 
 
-@njit(inline="always", fastmath=FASTMATH, cache=True)
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def rounded_cylinder_distance(x, y, z, cx, cy, cz, ax, ay, az, radius, half_width, edge):
     """Distance [m] from point to a rounded cylinder's surface and the outward unit normal.
 

@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 from ._numba import FASTMATH, njit, prange
-from .forces import compute_forces, reduce_buffers
+from .forces import compute_forces
 from .neighbors import build_pair_list, build_wall_list
 
 STATUS_OK = 0
@@ -45,7 +45,7 @@ def _table(times, values, count, t, c):
     return np.interp(t, times[:count], values[:count, c])
 
 
-@njit(fastmath=FASTMATH, cache=True)
+@njit(fastmath=FASTMATH, cache=True, error_model="numpy")
 def _bodies_half_kick(t, half_dt, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
                       b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, offset):
     """Half-kick of the free DOFs; body b's contact loads are row ``offset + b`` of ``wall_out``."""
@@ -63,7 +63,7 @@ def _bodies_half_kick(t, half_dt, gravity, b_vel, b_omega, b_inv_mass, b_inv_ine
                     b_omega[b, c - 3] += half_dt * (wall_out[offset + b, c] + load) * b_inv_inertia[b, c - 3]
 
 
-@njit(fastmath=FASTMATH, cache=True)
+@njit(fastmath=FASTMATH, cache=True, error_model="numpy")
 def _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n):
     for b in range(b_vel.shape[0]):
         for c in range(6):
@@ -75,7 +75,7 @@ def _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n):
                     b_omega[b, c - 3] = v
 
 
-@njit(fastmath=FASTMATH, cache=True)
+@njit(fastmath=FASTMATH, cache=True, error_model="numpy")
 def _bodies_drift(dt, b_pos, b_rot, b_vel, b_omega, b_axis):
     for b in range(b_pos.shape[0]):
         for c in range(3):
@@ -106,7 +106,7 @@ def _bodies_drift(dt, b_pos, b_rot, b_vel, b_omega, b_axis):
             b_axis[b, c] = b_rot[b, c, 2]
 
 
-@njit(fastmath=FASTMATH, cache=True, parallel=True)
+@njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
 def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, pos_build, disp2):
     """First half-kick and drift; ``disp2[i]`` = squared displacement since the last build."""
     half = 0.5 * dt
@@ -124,13 +124,25 @@ def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inert
 
 
 @njit(cache=True, parallel=True)  # no fast-math: LLVM folded isfinite() away under reassoc
-def _kick_check(dt, gravity, damp_factor, vel, omega, force, torque, inv_mass, inv_inertia, pos,
-                domain_lo, domain_hi, v_max, bad):
-    """Second half-kick, optional background damping, and the health check (``bad[i]`` = code)."""
+def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force, torque,
+                       inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad):
+    """Sum the per-chunk force buffers (fixed order), second half-kick, optional background
+    damping, and the health check (``bad[i]`` = status code). Returns the number of bad spheres."""
     half = 0.5 * dt
     v2max = v_max * v_max
+    nt = f_buf.shape[0]
     nbad = 0
     for i in prange(pos.shape[0]):
+        for c in range(3):
+            sf = ext_force[i, c]
+            st = 0.0
+            for t in range(nt):
+                sf += f_buf[t, i, c]
+                st += t_buf[t, i, c]
+                f_buf[t, i, c] = 0.0
+                t_buf[t, i, c] = 0.0
+            force[i, c] = sf
+            torque[i, c] = st
         im = inv_mass[i]
         if im > 0.0:
             for c in range(3):
@@ -213,9 +225,11 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                                              bonds_ij, bonds_par, bonds_state, bonds_broken,
                                              e_eff, g_eff, beta, mu, mu_r, coh,
                                              rolling_model, eta_r, dt, f_buf, t_buf, wall_buf)
-        reduce_buffers(f_buf, t_buf, wall_buf, ext_force, force, torque, wall_out)
-        nbad = _kick_check(dt, gravity, damp_factor, vel, omega, force, torque, inv_mass, inv_inertia,
-                           pos, domain_lo, domain_hi, v_max, bad)
+        nbad = _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force,
+                                  torque, inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad)
+        wall_out[:] = 0.0
+        for t in range(wall_buf.shape[0]):
+            wall_out += wall_buf[t]
         _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
                           b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
         _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)

@@ -54,7 +54,7 @@ def _bin_particles(pos, cell_size):
     return lo, dims, cstart, members
 
 
-@njit(fastmath=FASTMATH, cache=True, parallel=True)
+@njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
 def build_pair_list(pos, radius, skin, rolling, old_start, old_nbr, old_hist, old_rhist):
     """Half Verlet list (j > i) within r_i + r_j + skin, histories transferred from the old list.
 
@@ -81,7 +81,7 @@ def build_pair_list(pos, radius, skin, rolling, old_start, old_nbr, old_hist, ol
     return start, nbr, hist, rhist
 
 
-@njit(inline="always", fastmath=FASTMATH, cache=True)
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def _scan(i, pos, radius, skin, lo, dims, cell_size, cstart, members, counts, write, offset,
           old_start, old_nbr, old_hist, old_rhist, nbr, hist, rhist):
     """Count (or write, with history transfer) the neighbours j > i of particle i."""
@@ -126,7 +126,7 @@ def _scan(i, pos, radius, skin, lo, dims, cell_size, cstart, members, counts, wr
     return m
 
 
-@njit(fastmath=FASTMATH, cache=True, parallel=True)
+@njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
 def build_wall_list(pos, radius, skin, body_skin, rolling, p_point, p_normal, b_pos, b_axis, b_geom,
                     old_start, old_wid, old_hist, old_rhist):
     """Wall list (planes then bodies) with history transfer; returns ``(start, wid, hist, rhist)``."""
@@ -167,7 +167,7 @@ def build_wall_list(pos, radius, skin, body_skin, rolling, p_point, p_normal, b_
     return start, wid, hist, rhist
 
 
-@njit(inline="always", fastmath=FASTMATH, cache=True)
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def _wall_near(i, w, pos, radius, skin, body_skin, p_point, p_normal, b_pos, b_axis, b_geom):
     n_planes = p_point.shape[0]
     x = pos[i, 0]
