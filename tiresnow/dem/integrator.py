@@ -40,9 +40,13 @@ C_REBUILDS, C_BROKEN, C_STATUS, C_INDEX, C_STEPS = range(5)
 @njit(inline="always", cache=True)
 def _table(times, values, count, t, c):
     """Piecewise-linear value of column ``c`` at time t (constant beyond the ends)."""
-    if count == 1:
+    if count == 1 or t <= times[0]:
         return values[0, c]
-    return np.interp(t, times[:count], values[:count, c])
+    for k in range(1, count):
+        if t < times[k]:
+            w = (t - times[k - 1]) / (times[k] - times[k - 1])
+            return values[k - 1, c] + w * (values[k, c] - values[k - 1, c])
+    return values[count - 1, c]
 
 
 @njit(fastmath=FASTMATH, cache=True, error_model="numpy")
@@ -228,8 +232,8 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
         nbad = _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force,
                                   torque, inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad)
         wall_out[:] = 0.0
-        for t in range(wall_buf.shape[0]):
-            wall_out += wall_buf[t]
+        for chunk in range(wall_buf.shape[0]):
+            wall_out += wall_buf[chunk]
         _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
                           b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
         _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)

@@ -2,8 +2,9 @@
 
 :func:`pack_bed` makes a bed of spheres in a box with a floor at z = 0:
 
-1. insert spheres without overlap on a jittered lattice (radius uniform in r (1 +- spread)),
-   filling ``fill_ratio`` times the target height;
+1. insert spheres without overlap on a jittered hexagonal close-packed lattice (cells of radius
+   1.08 r_max; radii uniform in r (1 +- spread)): the lowest ones holding ``fill_ratio`` times
+   the solid volume of a bed of packing fraction 0.6 and the target height;
 2. settle under gravity (contacts with the material's own cohesion, so cohesive snow forms a
    looser skeleton than the ~0.6 of cohesionless spheres) until the mean speed falls below
    ``settle_speed``;
@@ -108,6 +109,22 @@ def box_walls(sim, size, material=0, offset=(0.0, 0.0, 0.0)):
     sim.add_plane((ox, oy + ly, oz), (0, -1, 0), material)
 
 
+LATTICE_GAP = 1.08  # insertion lattice: spheres of radius 1.08 r_max, close packed (fraction 0.59)
+
+
+def _hcp_lattice(lx, ly, lz, a):
+    """Centres of hexagonally close-packed spheres of radius ``a`` filling the box (0..lx, 0..ly, 0..lz)."""
+    nx = int((lx - 2 * a) / (2 * a)) + 1
+    ny = int((ly - 2 * a) / (math.sqrt(3) * a)) + 1
+    nz = int((lz - 2 * a) / (2 * math.sqrt(6) / 3 * a)) + 1
+    i, j, k = (g.reshape(-1) for g in np.meshgrid(np.arange(nx), np.arange(ny), np.arange(nz), indexing="ij"))
+    x = a + 2 * a * i + a * ((j + k) % 2)
+    y = a + math.sqrt(3) * a * (j + (k % 2) / 3.0)
+    z = a + 2 * math.sqrt(6) / 3 * a * k
+    keep = (x <= lx - a) & (y <= ly - a)
+    return np.stack([x[keep], y[keep], z[keep]], axis=1)
+
+
 def _cell_order(pos, cell):
     keys = np.floor(pos / cell).astype(np.int64)
     return np.lexsort((keys[:, 0], keys[:, 1], keys[:, 2]))
@@ -128,7 +145,7 @@ def _settle(sim, settle_speed, max_time, chunk=0.01, progress=None):
 
 
 def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, seed=0,
-             bond_model: BondModel | None = None, cohesion_while_forming=True, fill_ratio=1.25,
+             bond_model: BondModel | None = None, cohesion_while_forming=True, fill_ratio=1.15,
              settle_speed=2e-3, max_settle_time=1.5, background_damping=10.0, rolling_model="cdt",
              n_chunks=None, progress=None) -> Bed:
     """Build a settled (optionally bonded) snow bed; see the module docstring.
@@ -141,7 +158,8 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
         seed: random seed of the radii and the lattice jitter.
         bond_model: parallel bonds glued once the bed is settled (None: no bonds).
         cohesion_while_forming: keep the material's SJKR cohesion on while settling (looser beds).
-        fill_ratio: height of the inserted lattice relative to ``height`` (> 1, trimmed after).
+        fill_ratio: solid volume inserted relative to a 0.6-dense bed of the target height (> 1;
+            the excess is trimmed).
         settle_speed: rms speed [m/s] below which the bed counts as settled.
         max_settle_time: simulated-time cap of each settling stage [s].
         background_damping: velocity damping rate [1/s] used only while settling (removed for
@@ -156,21 +174,22 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
         raise ValueError(f"pack_bed: the box {lx}x{ly}x{height} m is under 2 diameters of r={radius} m")
     rng = np.random.default_rng(seed)
     rmax = radius * (1 + radius_spread)
-    pitch = 2.0 * rmax * 1.02
-    nx, ny = int(lx / pitch), int(ly / pitch)
-    nz = int(math.ceil(fill_ratio * height / pitch))
-    g = np.stack(np.meshgrid(np.arange(nx), np.arange(ny), np.arange(nz), indexing="ij"), -1).reshape(-1, 3)
-    radii = radius * (1 + radius_spread * rng.uniform(-1, 1, len(g)))
-    pos = (g + 0.5) * pitch
-    pos[:, 0] += (lx - nx * pitch) / 2
-    pos[:, 1] += (ly - ny * pitch) / 2
-    room = (pitch / 2 - radii)[:, None]
-    pos += room * rng.uniform(-1, 1, pos.shape)
+    pos = _hcp_lattice(lx, ly, 4 * fill_ratio * height + 4 * rmax, LATTICE_GAP * rmax)
+    pos = pos[np.argsort(pos[:, 2], kind="stable")]
+    radii = radius * (1 + radius_spread * rng.uniform(-1, 1, len(pos)))
+    # keep the lowest spheres holding fill_ratio x the solid of a bed of packing fraction 0.6
+    solid = np.cumsum(4.0 / 3.0 * np.pi * radii**3)
+    n_keep = int(np.searchsorted(solid, fill_ratio * 0.6 * lx * ly * height)) + 1
+    if n_keep > len(pos):
+        raise ValueError("pack_bed: fill_ratio too large for the insertion lattice")
+    pos, radii = pos[:n_keep], radii[:n_keep]
+    room = (LATTICE_GAP * rmax - radii)[:, None]
+    pos += room * rng.uniform(-1, 1, pos.shape) / math.sqrt(3)
     order = _cell_order(pos, 2 * rmax)
     pos, radii = pos[order], radii[order]
 
     form_mat = material if cohesion_while_forming else replace(material, cohesion_energy_density=0.0)
-    domain = ((-0.1 * lx, -0.1 * ly, -0.5 * height), (1.1 * lx, 1.1 * ly, 3 * nz * pitch))
+    domain = ((-0.1 * lx, -0.1 * ly, -0.5 * height), (1.1 * lx, 1.1 * ly, 2 * pos[:, 2].max() + 0.1))
 
     def new_sim(p, r):
         sim = Simulation([form_mat], rolling_model=rolling_model, domain=domain,

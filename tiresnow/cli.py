@@ -1,0 +1,133 @@
+"""``tiresnow`` command line: run one experiment outside Snakemake, open a recording.
+
+    tiresnow plate --radius 0.1 --load 3000 --out DIR [--config FILE ...] [--deep]
+    tiresnow tire  --load 4000 --slip 0.10 --seed 3 --out DIR [--config FILE ...]
+    tiresnow view  RUN_DIR
+    tiresnow warmup
+
+Same code path as the workflow (``tiresnow.rigs``). Configs are merged left to right over
+``config/config.yaml``'s schema defaults. Bad arguments or config: one line on stderr, exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2
+        print(f"tiresnow: error: {message}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def _positive(name):
+    def parse(text):
+        try:
+            x = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
+        if not (x > 0 and math.isfinite(x)):
+            raise argparse.ArgumentTypeError(f"{name} must be > 0, got {text!r}")
+        return x
+    return parse
+
+
+def _slip(text):
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--slip must be a number, got {text!r}") from None
+    if not -1.0 < x <= 1.0:
+        raise argparse.ArgumentTypeError(f"--slip must be in (-1, 1], got {text!r}")
+    return x
+
+
+def _nonneg_int(text):
+    try:
+        x = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--seed must be an integer >= 0, got {text!r}") from None
+    if x < 0:
+        raise argparse.ArgumentTypeError(f"--seed must be an integer >= 0, got {text!r}")
+    return x
+
+
+def parser():
+    ap = _Parser(prog="tiresnow", description="tire-snow DEM rigs (one run outside Snakemake)")
+    sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    common = _Parser(add_help=False)
+    common.add_argument("--config", action="append", default=[], metavar="FILE",
+                        help="YAML config merged over the defaults (repeatable; default config/config.yaml)")
+    common.add_argument("--quiet", action="store_true", help="no progress line")
+    p = sub.add_parser("plate", parents=[common], help="one plate-sinkage test")
+    p.add_argument("--radius", type=_positive("--radius"), required=True, help="plate radius [m]")
+    p.add_argument("--load", type=_positive("--load"), required=True, help="dead load [N]")
+    p.add_argument("--deep", action="store_true", help="on a bed twice as deep (floor control)")
+    p.add_argument("--out", type=Path, required=True, help="run directory")
+    t = sub.add_parser("tire", parents=[common], help="one tire test")
+    t.add_argument("--load", type=_positive("--load"), required=True, help="vertical load Fz [N]")
+    t.add_argument("--slip", type=_slip, required=True, help="slip ratio s = (wR - v)/v")
+    t.add_argument("--seed", type=_nonneg_int, default=0, help="replicate index (bed seed offset)")
+    t.add_argument("--out", type=Path, required=True, help="run directory")
+    v = sub.add_parser("view", help="open a run's recording in the rerun viewer (127.0.0.1 only)")
+    v.add_argument("run_dir", type=Path)
+    sub.add_parser("warmup", help="compile the DEM kernels once")
+    return ap
+
+
+def _config(paths):
+    from tiresnow.config import ConfigError, load_config
+
+    default = Path(__file__).resolve().parent.parent / "config" / "config.yaml"
+    files = list(paths) or ([default] if default.exists() else [])
+    try:
+        return load_config(*files)
+    except (ConfigError, OSError) as exc:
+        raise SystemExit(_fail(str(exc)))
+
+
+def _fail(message):
+    print(f"tiresnow: error: {message}", file=sys.stderr)
+    return 2
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+    if args.command == "view":
+        from tiresnow.rigs import view
+
+        try:
+            return view(args.run_dir)
+        except (FileNotFoundError, ValueError) as exc:
+            return _fail(str(exc))
+    from tiresnow import rigs
+
+    if args.command == "warmup":
+        rigs.warmup()
+        return 0
+    cfg = _config(args.config)
+    progress = (lambda m: print(m, file=sys.stderr)) if not args.quiet else None
+    try:
+        if args.command == "plate":
+            rigs.check_fidelity(cfg, ("plate",))
+            bed = rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
+            summary = rigs.run_plate_test(cfg, bed, args.radius, args.load, args.out, progress=not args.quiet)
+        else:
+            if args.seed >= cfg["tire_test"]["repeats"]:
+                return _fail(f"--seed must be in [0, {cfg['tire_test']['repeats'] - 1}] (tire_test.repeats)")
+            rigs.check_fidelity(cfg, ("tire",))
+            bed = rigs.make_tire_bed(cfg, args.seed, progress=progress)
+            summary = rigs.run_tire_test(cfg, bed, args.load, args.slip, args.seed, args.out,
+                                         progress=not args.quiet)
+    except ValueError as exc:
+        return _fail(str(exc))
+    for key in sorted(summary):
+        print(f"{key:28s} {summary[key]}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

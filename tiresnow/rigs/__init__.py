@@ -1,0 +1,39 @@
+"""tiresnow.rigs — the study's virtual test rigs on the DEM engine.
+
+- :func:`run_plate_test`  plate-sinkage test (Bekker calibration), :mod:`~tiresnow.rigs.plate`
+- :func:`run_tire_test`   tire driven over snow at a load and slip, :mod:`~tiresnow.rigs.tire`
+- :func:`make_plate_bed`, :func:`make_tire_bed`  the configured snow beds, :mod:`~tiresnow.rigs.snow`
+- :class:`RunRecorder`    rerun recording of a run, :mod:`~tiresnow.rigs.recording`
+- :func:`warmup`          compile every DEM kernel once (numba on-disk cache)
+
+Each run writes ``timeseries.csv``, ``summary.json`` and ``recording.rrd`` into its directory;
+each file appears under its final name only once complete.
+"""
+
+from .plate import run_plate_test
+from .recording import RunRecorder, summarize_rrd, view
+from .snow import check_fidelity, make_plate_bed, make_tire_bed
+from .tire import run_tire_test
+
+__all__ = ["run_plate_test", "run_tire_test", "make_plate_bed", "make_tire_bed", "check_fidelity",
+           "RunRecorder", "summarize_rrd", "view", "warmup"]
+
+
+def warmup():
+    """Compile (or load from cache) every kernel the rigs use, with a tiny bonded bed, a wall and
+    a body, for each rolling law. Run once before parallel jobs share the cache."""
+    import tiresnow.dem as dem
+    from tiresnow.dem.quantities import hertz_energy
+    from tiresnow.terramechanics import fast
+
+    for rolling in ("cdt", "epsd", "none"):
+        sim = dem.Simulation([dem.Material(cohesion_energy_density=1e3)], rolling_model=rolling,
+                             domain=((-1, -1, -1), (1, 1, 1)))
+        sim.add_spheres([[0, 0, 0.005], [0.0099, 0, 0.005]], 0.005)
+        sim.add_plane((0, 0, 0), (0, 0, 1))
+        sim.add_bonds(dem.BondModel())
+        sim.add_body(dem.wheel(0.05, 0.02, position=(0, 0, 0.07), velocity=(0, 0, -0.1, 0, 0, 0)))
+        sim.run_steps(3)
+        hertz_energy(sim)
+    fast.improved_forces_fast(0.02, 0.3, 1e5, 1e6, 1.0, 0.3, 0.2)
+    fast.improved_sinkage_fast(3000.0, 0.3, 1e5, 1e6, 1.0, 0.3, 0.2)

@@ -1,0 +1,47 @@
+"""Measurements from particles and time series: rut height behind a tire, steady state."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rut_height(positions, radii, x_center, radius, track_half_width, bin_width):
+    """Height [m] of the snow surface behind a tire: the median over x-bins of the highest grain
+    top, in the window x in [x_c - R, x_c - 0.4 R] and |y| < track half-width (y = 0 is the
+    tire's mid-plane). Behind 0.4 R the tire's own surface is more than 0.083 R above its lowest
+    point, so the window sees the free (compacted or rebounded) rut surface. NaN if empty."""
+    x, y = positions[:, 0], positions[:, 1]
+    sel = (x > x_center - radius) & (x < x_center - 0.4 * radius) & (np.abs(y) < track_half_width)
+    if not sel.any():
+        return float("nan")
+    top = positions[sel, 2] + radii[sel]
+    bins = np.floor((x[sel] - (x_center - radius)) / bin_width).astype(np.int64)
+    highest = np.full(bins.max() + 1, -np.inf)
+    np.maximum.at(highest, bins, top)
+    return float(np.median(highest[np.isfinite(highest)]))
+
+
+def detect_steady(time, signal, reference, *, start, min_window, drift_tolerance, mean_signal=None,
+                  mean_tolerance=0.03):
+    """Earliest time t_s >= ``start`` from which the run is steady until its end, or None.
+
+    Steady on [t_s, t_end] (at least ``min_window`` long) means: the least-squares drift of
+    ``signal`` over the window, |slope| * (t_end - t_s), is below ``drift_tolerance`` (units of
+    the signal), and, if ``mean_signal`` is given, its window mean is within ``mean_tolerance``
+    (relative) of ``reference`` (e.g. the vertical force of a dead load).
+    """
+    time = np.asarray(time, float)
+    signal = np.asarray(signal, float)
+    t_end = time[-1]
+    for k in np.flatnonzero(time >= start):
+        t_s = time[k]
+        if t_end - t_s < min_window:
+            return None
+        tt, ss = time[k:], signal[k:]
+        slope = np.polyfit(tt - tt.mean(), ss, 1)[0]
+        if abs(slope) * (t_end - t_s) >= drift_tolerance:
+            continue
+        if mean_signal is not None and abs(np.mean(mean_signal[k:]) - reference) > mean_tolerance * abs(reference):
+            continue
+        return float(t_s)
+    return None

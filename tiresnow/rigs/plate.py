@@ -1,0 +1,138 @@
+"""The plate-sinkage rig: a rigid disk pressed into a snow bed by a ramped dead load.
+
+Set-up (paper §2.3.1, REFERENCE.md §1): a solid steel disk of radius a and thickness t is placed
+just above the undisturbed surface (the mean height of the bed's top grains) and loaded by a dead
+load ramped linearly from 0 to F over ``load_ramp_s``; its vertical DOF is free, all others are
+held. The simulated bed is one quarter of the paper's footprint: the disk's axis stands on the
+corner where two frictionless mirror walls meet, so the quarter disk carries F/4 and every
+force is reported for the whole disk (x4).
+
+Measured every output interval: depth of the disk's face below the undisturbed surface z, the
+contact force (whole disk), the disk's velocity. Equilibrium: after the ramp, |v| below
+``equilibrium_speed_m_s`` and |F_contact - F| / F below ``equilibrium_force_tolerance`` without
+interruption for ``equilibrium_hold_s``; the sinkage is then the mean depth over that hold. A run
+that reaches ``max_time_s`` first reports ``equilibrium: false`` (and its last depth), never a
+result passed off as equilibrium.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+
+import tiresnow.dem as dem
+from tiresnow.dem.observers import ProgressLine
+
+from . import io
+from .probe import RigProbe, make_recorder
+from .snow import PLATE_DIAMETERS, STEEL, SNOW, SYMMETRY, materials, simulation_options
+
+QUARTER = 4.0  # the simulated quarter disk carries 1/4 of the load
+
+
+def _validate(cfg, bed, radius_m, load_N):
+    d = 2.0 * cfg["snow"]["particle_radius_m"]
+    if not (radius_m > 0 and math.isfinite(radius_m)):
+        raise ValueError(f"radius_m must be > 0, got {radius_m!r}")
+    if 2 * radius_m / d < PLATE_DIAMETERS:
+        raise ValueError(f"radius_m={radius_m:g} m: the plate spans {2 * radius_m / d:.1f} grain diameters, "
+                         f"the fidelity floor is {PLATE_DIAMETERS:g} (radius_m >= {PLATE_DIAMETERS * d / 2:g} m)")
+    if not (load_N > 0 and math.isfinite(load_N)):
+        raise ValueError(f"load_N must be > 0, got {load_N!r}")
+    if radius_m > 0.9 * min(bed.size):
+        raise ValueError(f"radius_m={radius_m:g} m does not fit the quarter bed {bed.size} m "
+                         f"(radius_m <= {0.9 * min(bed.size):.3g} m)")
+
+
+def build_plate_simulation(cfg, bed, radius_m, load_N):
+    """The plate-test :class:`~tiresnow.dem.Simulation` and the plate's body index."""
+    p = cfg["plate_test"]
+    mats, inter = materials(cfg)
+    lx, ly = bed.size
+    top = bed.height * 3 + 0.2
+    sim = dem.Simulation(mats, interactions=inter, domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, top)),
+                         **simulation_options(cfg))
+    bed.add_to(sim, material=SNOW, walls=False)
+    sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
+    sim.add_plane((0, 0, 0), (1, 0, 0), SYMMETRY)
+    sim.add_plane((0, 0, 0), (0, 1, 0), SYMMETRY)
+    sim.add_plane((lx, 0, 0), (-1, 0, 0), STEEL)
+    sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
+    thick = p["plate_thickness_m"]
+    gap = 0.25 * cfg["snow"]["particle_radius_m"]
+    z0 = bed.surface_height + 0.5 * thick + gap
+    quarter_load = load_N / QUARTER
+    ramp = ([0.0, p["load_ramp_s"]], [[0, 0, 0, 0, 0, 0], [0, 0, -quarter_load, 0, 0, 0]])
+    mass = p["plate_mass_kg"] / QUARTER
+    plate = sim.add_body(dem.disk(radius_m, thick, position=(0.0, 0.0, z0), material=STEEL, mass=mass,
+                                  inertia=(1.0, 1.0, 1.0), free=(False, False, True, False, False, False),
+                                  load=ramp))
+    return sim, plate
+
+
+def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True):
+    """Run one plate test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
+    ``out_dir`` (atomically) and return the summary dict (SI; keys listed in the module docs)."""
+    _validate(cfg, bed, radius_m, load_N)
+    p = cfg["plate_test"]
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    wall0 = time.perf_counter()
+    sim, plate = build_plate_simulation(cfg, bed, radius_m, load_N)
+    surface = bed.surface_height
+    half_t = 0.5 * p["plate_thickness_m"]
+    view = sim.body(plate)
+
+    def depth(s):
+        return surface - (s.body(plate).position[2] - half_t)
+
+    def force(s):
+        return QUARTER * s.body(plate).contact_force[2]
+
+    quantities = {"depth_m": depth, "contact_force_N": force,
+                  "velocity_m_s": lambda s: s.body(plate).velocity[2],
+                  "load_N": lambda s: load_N * min(1.0, s.time / p["load_ramp_s"])}
+    rec_tmp, rec_final = io.recording_paths(out_dir)
+    recorder = make_recorder(cfg, rec_tmp, p["max_time_s"])
+    probe = RigProbe(quantities, recorder, body=plate, body_name="plate")
+    probe.attach_body_mesh(sim, color=(160, 160, 170))
+    every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
+    sim.add_observer(probe, every=every)
+    if progress:
+        sim.add_observer(ProgressLine(f"plate r={radius_m:g} m F={load_N:g} N"), every=max(every, int(0.05 / sim.dt)))
+
+    hold = max(1, int(round(p["equilibrium_hold_s"] / (every * sim.dt))))
+    equilibrium = False
+    while sim.time < p["max_time_s"] - 1e-12:
+        sim.run_steps(every * hold)
+        cols = probe.columns()
+        if sim.time < p["load_ramp_s"] or len(cols["time_s"]) < hold:
+            continue
+        v = cols["velocity_m_s"][-hold:]
+        f = cols["contact_force_N"][-hold:]
+        if (np.abs(v).max() < p["equilibrium_speed_m_s"]
+                and np.abs(f - load_N).max() / load_N < p["equilibrium_force_tolerance"]):
+            equilibrium = True
+            break
+    cols = probe.columns()
+    window = slice(-hold, None)
+    sinkage = float(np.mean(cols["depth_m"][window]))
+    summary = {
+        "radius_m": float(radius_m), "load_N": float(load_N), "sinkage_m": sinkage,
+        "pressure_Pa": float(load_N / (math.pi * radius_m**2)), "equilibrium": bool(equilibrium),
+        "contact_force_N": float(np.mean(cols["contact_force_N"][window])),
+        "bed_depth_m": float(bed.height), "deep_bed": bool(bed.height > 1.5 * p["bed_depth_m"]),
+        "n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
+        "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
+        "bonds_total": int(len(sim.bonds_broken)), "seed": int(bed.seed),
+        "plate_speed_m_s": float(view.velocity[2]),
+    }
+    io.write_csv(out_dir / "timeseries.csv", cols)
+    if recorder is not None:
+        recorder.close()
+        io.finish_recording(rec_tmp, rec_final)
+    io.write_json(out_dir / "summary.json", summary)
+    return summary

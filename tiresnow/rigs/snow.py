@@ -1,0 +1,143 @@
+"""The study's materials, snow beds and fidelity floors, built from the validated config.
+
+Material indices used by every rig simulation:
+
+    SNOW = 0 (the grains), RUBBER = 1 (tire), STEEL = 2 (plate, box walls),
+    SYMMETRY = 3 (frictionless mirror walls for half/quarter domains)
+
+Fidelity floors (coarse-graining may not go below them; :func:`check_fidelity`):
+
+* ``PLATE_DIAMETERS``   >= 10 grain diameters across the smallest plate (its diameter);
+* ``DEPTH_DIAMETERS``   >= 6 grain diameters over each bed's depth;
+* ``CONTACT_DIAMETERS`` >= 8 grain diameters along the tire's contact length, taken at the
+  paper's smallest median sinkage ``NOMINAL_SINKAGE_M`` = 21.1 mm: l = sqrt(2 R h - h^2).
+"""
+
+from __future__ import annotations
+
+import math
+
+from tiresnow.dem import BondModel, Material
+from tiresnow.dem.packing import Bed, pack_bed
+from tiresnow.terramechanics import parse_tire_size
+
+SNOW, RUBBER, STEEL, SYMMETRY = 0, 1, 2, 3
+
+PLATE_DIAMETERS = 10.0
+DEPTH_DIAMETERS = 6.0
+CONTACT_DIAMETERS = 8.0
+NOMINAL_SINKAGE_M = 0.0211
+
+
+def snow_material(cfg) -> Material:
+    s = cfg["snow"]
+    return Material(young_modulus=s["young_modulus_Pa"], poisson_ratio=s["poisson_ratio"],
+                    density=s["density_kg_m3"], restitution=s["restitution"], friction=s["friction"],
+                    rolling_friction=s["rolling_friction"],
+                    cohesion_energy_density=s["cohesion_energy_density_J_m3"])
+
+
+def bond_model(cfg) -> BondModel | None:
+    b = cfg["snow"]["bonds"]
+    if not b["enabled"]:
+        return None
+    return BondModel(young_modulus=b["young_modulus_Pa"], stiffness_ratio=b["stiffness_ratio"],
+                     radius_ratio=b["radius_ratio"], tensile_strength=b["tensile_strength_Pa"],
+                     shear_strength=b["shear_strength_Pa"], damping=b["damping"],
+                     gap_tolerance=b["gap_tolerance"])
+
+
+def materials(cfg):
+    """``(materials, interactions)`` for :class:`tiresnow.dem.Simulation` (indices as above)."""
+    snow = snow_material(cfg)
+    rubber = Material(young_modulus=cfg["rubber"]["young_modulus_Pa"], poisson_ratio=cfg["rubber"]["poisson_ratio"],
+                      density=1000.0, restitution=0.5, friction=0.5, rolling_friction=0.0)
+    steel = Material(young_modulus=cfg["steel"]["young_modulus_Pa"], poisson_ratio=cfg["steel"]["poisson_ratio"],
+                     density=7800.0, restitution=0.5, friction=0.3, rolling_friction=0.0)
+    mirror = Material(young_modulus=cfg["steel"]["young_modulus_Pa"], poisson_ratio=cfg["steel"]["poisson_ratio"],
+                      density=7800.0, restitution=snow.restitution, friction=0.0, rolling_friction=0.0)
+
+    def pair(p):
+        return {"restitution": p["restitution"], "friction": p["friction"],
+                "rolling_friction": p["rolling_friction"],
+                "cohesion_energy_density": p["cohesion_energy_density_J_m3"]}
+
+    interactions = {(SNOW, RUBBER): pair(cfg["contact"]["snow_rubber"]),
+                    (SNOW, STEEL): pair(cfg["contact"]["snow_steel"]),
+                    (SNOW, SYMMETRY): {"friction": 0.0, "rolling_friction": 0.0,
+                                       "cohesion_energy_density": 0.0}}
+    return [snow, rubber, steel, mirror], interactions
+
+
+def simulation_options(cfg):
+    """Keyword arguments shared by every rig's :class:`~tiresnow.dem.Simulation`."""
+    d = cfg["dem"]
+    return {"dt_fraction": d["dt_fraction"], "rolling_model": cfg["snow"]["rolling_model"],
+            "rolling_damping": cfg["snow"]["rolling_damping"],
+            "skin": d["skin_fraction"] * cfg["snow"]["particle_radius_m"],
+            "n_chunks": d["threads"]}
+
+
+def tire_geometry(cfg):
+    """(unloaded radius R [m], width B [m]) of the tire from its ISO size code."""
+    size = parse_tire_size(cfg["tire_test"]["size_code"])
+    return size.unloaded_radius, size.width
+
+
+def check_fidelity(cfg, which=("plate", "tire")):
+    """Raise ``ValueError`` naming the floor when the grains are too coarse for the rigs."""
+    d = 2.0 * cfg["snow"]["particle_radius_m"]
+    checks = []
+    if "plate" in which:
+        p = cfg["plate_test"]
+        checks += [("plate_test.radii_m (smallest plate diameter)", 2 * min(p["radii_m"]), PLATE_DIAMETERS),
+                   ("plate_test.bed_depth_m", p["bed_depth_m"], DEPTH_DIAMETERS)]
+    if "tire" in which:
+        t = cfg["tire_test"]
+        r, _ = tire_geometry(cfg)
+        h = NOMINAL_SINKAGE_M
+        checks += [("tire_test.bed_depth_m", t["bed_depth_m"], DEPTH_DIAMETERS),
+                   ("tire contact length at 21.1 mm sinkage", math.sqrt(2 * r * h - h * h), CONTACT_DIAMETERS)]
+    for name, length, floor in checks:
+        if length / d < floor - 1e-9:
+            raise ValueError(
+                f"snow.particle_radius_m={d / 2:g} m is too coarse: {name} = {length:g} m spans "
+                f"{length / d:.1f} grain diameters, the fidelity floor is {floor:g} "
+                f"(particle_radius_m <= {length / (2 * floor):.4g} m)")
+
+
+def _pack(cfg, size, depth, seed, progress=None) -> Bed:
+    s = cfg["snow"]
+    return pack_bed(size, depth, s["particle_radius_m"], snow_material(cfg), radius_spread=s["radius_spread"],
+                    seed=seed, bond_model=bond_model(cfg), rolling_model=s["rolling_model"],
+                    n_chunks=cfg["dem"]["threads"], progress=progress)
+
+
+def plate_bed_size(cfg):
+    """Footprint of the simulated plate bed: one quarter of the paper's (two mirror walls
+    through the plate's axis; see README "Domain")."""
+    p = cfg["plate_test"]
+    return 0.5 * p["bed_length_m"], 0.5 * p["bed_width_m"]
+
+
+def tire_bed_size(cfg):
+    """Footprint of the simulated tire bed: full length, half the width (mirror wall at the
+    tire's mid-plane; see README "Domain")."""
+    t = cfg["tire_test"]
+    return t["bed_length_m"], 0.5 * t["bed_width_m"]
+
+
+def make_plate_bed(cfg, deep=False, progress=None) -> Bed:
+    """The plate-test bed (quarter footprint), ``deep``: twice the configured depth (control)."""
+    check_fidelity(cfg, ("plate",))
+    p = cfg["plate_test"]
+    return _pack(cfg, plate_bed_size(cfg), p["bed_depth_m"] * (2 if deep else 1), p["seed"], progress)
+
+
+def make_tire_bed(cfg, repeat, progress=None) -> Bed:
+    """The tire-test bed of replicate ``repeat`` (seed = tire_test.seed + repeat)."""
+    check_fidelity(cfg, ("tire",))
+    t = cfg["tire_test"]
+    if not 0 <= repeat < t["repeats"]:
+        raise ValueError(f"repeat must be in [0, {t['repeats'] - 1}], got {repeat}")
+    return _pack(cfg, tire_bed_size(cfg), t["bed_depth_m"], t["seed"] + repeat, progress)

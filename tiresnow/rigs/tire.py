@@ -1,0 +1,196 @@
+"""The tire rig: a rigid tire dropped on a snow bed under a dead load, then driven at a slip.
+
+Set-up (paper §2.3.2, REFERENCE.md §2-3): a rigid wheel with the tire's unloaded radius R and
+width B (ISO size code) and rounded shoulders, spinning about y, is placed just above the
+undisturbed surface near the bed's start. Phase 1 (``drop_time_s``): the dead load Fz is ramped on
+over a fifth of the drop, vertical DOF free, no motion otherwise. Phase 2: ground speed v along
++x and angular speed w = (1 + s) v / R are ramped on over 20 ms and held, the vertical DOF stays
+free; the run ends after ``travel_m``. The simulated bed is half the paper's width behind a
+frictionless mirror wall in the tire's mid-plane (y = 0), so the half tire carries Fz/2 and every
+force is reported for the whole tire (x2).
+
+Sign conventions (forces on the tire): longitudinal force Fx = total contact force along +x;
+motion resistance Rx = -(x-part of the normal contact forces) (compaction, opposes motion);
+traction = x-part of the tangential contact forces (shear, drives); Fx = traction - Rx. Driving
+torque T = -(contact torque about +y) (what the drive supplies). Equivalent friction coefficient
+mu_eq = traction / Fz (the shear the snow gives per unit load; on a rigid floor at full sliding
+it equals the tire–floor friction coefficient). Sinkage h0 = undisturbed surface - lowest point of
+the tire; h1 = rut surface behind the tire (:func:`~tiresnow.rigs.measure.rut_height`) - lowest
+point, clipped to [0, h0]; lambda = h1 / h0.
+
+Steady state is detected, not assumed (:func:`~tiresnow.rigs.measure.detect_steady`): the
+earliest start in the driving phase after which sinkage drifts by less than max(10 % of its
+mean, half a grain radius) and the vertical force averages Fz within 3 %, over a window of at
+least ``steady_window_s``. The summary holds means and standard deviations over that window;
+``steady: false`` flags a run where none was found (its statistics then cover the last
+``steady_window_s`` and must not be read as a steady result).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+
+import tiresnow.dem as dem
+from tiresnow.dem.observers import ProgressLine
+
+from . import io
+from .measure import detect_steady, rut_height
+from .probe import RigProbe, make_recorder
+from .snow import RUBBER, SNOW, STEEL, SYMMETRY, materials, simulation_options, tire_geometry
+
+HALF = 2.0  # the simulated half tire carries Fz / 2
+RAMP_S = 0.02
+
+
+def _validate(cfg, bed, load_N, slip):
+    t = cfg["tire_test"]
+    if not (load_N > 0 and math.isfinite(load_N)):
+        raise ValueError(f"load_N must be > 0, got {load_N!r}")
+    if not (-1.0 < slip <= 1.0):
+        raise ValueError(f"slip must be in (-1, 1], got {slip!r}")
+    r, b = tire_geometry(cfg)
+    x0 = start_x(cfg)
+    room = bed.size[0] - x0 - r
+    if t["travel_m"] > room:
+        raise ValueError(f"tire_test.travel_m={t['travel_m']} m leaves the bed: at most {room:.3f} m "
+                         f"fits a {bed.size[0]} m bed (start {x0:.3f} m, radius {r:.3f} m)")
+    if 0.5 * b > bed.size[1]:
+        raise ValueError(f"tire width {b} m does not fit the half bed width {bed.size[1]} m")
+
+
+def start_x(cfg):
+    """Initial x of the tire centre: 0.6 R from the bed's start wall (its contact patch inside)."""
+    r, _ = tire_geometry(cfg)
+    return 0.6 * r
+
+
+def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False):
+    """The tire-test :class:`~tiresnow.dem.Simulation` and the tire's body index.
+
+    ``rigid_bed``: hold every grain fixed (a rigid, rough floor; used to check the rig).
+    """
+    t = cfg["tire_test"]
+    r, b = tire_geometry(cfg)
+    mats, inter = materials(cfg)
+    lx, ly = bed.size
+    sim = dem.Simulation(mats, interactions=inter,
+                         domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, bed.height + 2.5 * r)),
+                         **simulation_options(cfg))
+    idx = bed.add_to(sim, material=SNOW, walls=False)
+    if rigid_bed:
+        sim.fixed[idx] = True
+    sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
+    sim.add_plane((0, 0, 0), (0, 1, 0), SYMMETRY)
+    sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
+    sim.add_plane((0, 0, 0), (1, 0, 0), STEEL)
+    sim.add_plane((lx, 0, 0), (-1, 0, 0), STEEL)
+    gap = 0.25 * cfg["snow"]["particle_radius_m"]
+    z0 = bed.surface_height + r + gap
+    fz = load_N / HALF
+    t_drop, v = t["drop_time_s"], t["speed_m_s"]
+    omega = (1.0 + slip) * v / r
+    load = ([0.0, 0.2 * t_drop], [[0] * 6, [0, 0, -fz, 0, 0, 0]])
+    vel = ([0.0, t_drop, t_drop + RAMP_S], [[0] * 6, [0] * 6, [v, 0, 0, 0, omega, 0]])
+    m = t["tire_mass_kg"] / HALF
+    inertia = m * r * r  # a hoop; only the spin DOF would use it, and it is prescribed
+    tire = sim.add_body(dem.wheel(r, b, shoulder_radius=cfg["tire_test"]["shoulder_radius_m"],
+                                  position=(start_x(cfg), 0.0, z0), material=RUBBER, mass=m,
+                                  inertia=(inertia,) * 3, free=(False, False, True, False, False, False),
+                                  load=load, velocity=vel))
+    return sim, tire
+
+
+def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_bed=False):
+    """Run one tire test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
+    ``out_dir`` (atomically) and return the summary dict (SI)."""
+    _validate(cfg, bed, load_N, slip)
+    t = cfg["tire_test"]
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    wall0 = time.perf_counter()
+    sim, tire = build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=rigid_bed)
+    r, b = tire_geometry(cfg)
+    surface = bed.surface_height
+    grain = cfg["snow"]["particle_radius_m"]
+    duration = t["drop_time_s"] + RAMP_S + t["travel_m"] / t["speed_m_s"]
+
+    def low(s):
+        return s.body(tire).position[2] - r
+
+    def h1(s):
+        rut = rut_height(s.positions, s.radii, s.body(tire).position[0], r, 0.5 * b, 4 * grain)
+        h0 = surface - low(s)
+        if not (math.isfinite(rut) and h0 > 0):
+            return float("nan")
+        return min(max(rut - low(s), 0.0), h0)
+
+    quantities = {
+        "x_m": lambda s: s.body(tire).position[0],
+        "sinkage_m": lambda s: surface - low(s),
+        "vertical_force_N": lambda s: HALF * s.body(tire).contact_force[2],
+        "longitudinal_force_N": lambda s: HALF * s.body(tire).contact_force[0],
+        "motion_resistance_N": lambda s: -HALF * s.body(tire).normal_force[0],
+        "traction_N": lambda s: HALF * s.body(tire).tangential_force[0],
+        "torque_Nm": lambda s: -HALF * s.body(tire).contact_torque[1],
+        "h1_m": h1,
+    }
+    rec_tmp, rec_final = io.recording_paths(out_dir)
+    recorder = make_recorder(cfg, rec_tmp, duration)
+    probe = RigProbe(quantities, recorder, body=tire, body_name="tire")
+    probe.attach_body_mesh(sim, color=(40, 40, 40))
+    every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
+    sim.add_observer(probe, every=every)
+    if progress:
+        sim.add_observer(ProgressLine(f"tire Fz={load_N:g} N s={slip:g} rep={repeat}"),
+                         every=max(every, int(0.05 / sim.dt)))
+    sim.run(duration)
+
+    cols = probe.columns()
+    fz = np.where(cols["vertical_force_N"] != 0.0, cols["vertical_force_N"], np.nan)
+    cols["mu_eq"] = cols["traction_N"] / fz
+    cols["rebound_ratio"] = np.clip(cols["h1_m"] / np.where(cols["sinkage_m"] > 0, cols["sinkage_m"], np.nan), 0, 1)
+    drive_start = t["drop_time_s"] + RAMP_S
+    mean_z = float(np.nanmean(cols["sinkage_m"][cols["time_s"] >= drive_start])) if len(cols["time_s"]) else 0.0
+    t_s = detect_steady(cols["time_s"], cols["sinkage_m"], load_N, start=drive_start + 0.02,
+                        min_window=t["steady_window_s"],
+                        drift_tolerance=max(0.1 * abs(mean_z), 0.5 * grain),
+                        mean_signal=cols["vertical_force_N"])
+    steady = t_s is not None
+    window = cols["time_s"] >= (t_s if steady else cols["time_s"][-1] - t["steady_window_s"])
+
+    def stat(name):
+        x = cols[name][window]
+        x = x[np.isfinite(x)]
+        return (float(x.mean()), float(x.std(ddof=1))) if len(x) > 1 else (float("nan"), float("nan"))
+
+    summary = {"load_N": float(load_N), "slip": float(slip), "repeat": int(repeat), "steady": bool(steady),
+               "steady_start_s": float(t_s) if steady else float("nan")}
+    for key, col in (("sinkage_m", "sinkage_m"), ("vertical_force_N", "vertical_force_N"),
+                     ("motion_resistance_N", "motion_resistance_N"), ("traction_N", "traction_N"),
+                     ("longitudinal_force_N", "longitudinal_force_N"), ("torque_Nm", "torque_Nm"),
+                     ("mu_eq", "mu_eq"), ("h1_m", "h1_m"), ("rebound_ratio", "rebound_ratio")):
+        mean, std = stat(col)
+        summary[key] = mean
+        summary[_std_name(key)] = std
+    summary.update({"n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
+                    "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
+                    "bonds_total": int(len(sim.bonds_broken)), "radius_m": float(r), "width_m": float(b),
+                    "seed": int(bed.seed), "surface_m": float(surface)})
+    io.write_csv(out_dir / "timeseries.csv", cols)
+    if recorder is not None:
+        recorder.close()
+        io.finish_recording(rec_tmp, rec_final)
+    io.write_json(out_dir / "summary.json", summary)
+    return summary
+
+
+def _std_name(key):
+    """'vertical_force_N' -> 'vertical_force_std_N', 'mu_eq' -> 'mu_eq_std'."""
+    head, sep, unit = key.rpartition("_")
+    if unit in ("N", "Nm", "m"):
+        return f"{head}_std_{unit}"
+    return f"{key}_std"
