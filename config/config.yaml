@@ -1,0 +1,101 @@
+# tiresnow study defaults. Every key carries its unit in its name (SI); dimensionless keys have none.
+# Validated against config/schema.yaml before any job runs. Paper: Gu et al. 2025, WEVJ 16(8) 466.
+run: default                      # outputs go to results/{run}/
+
+snow:                             # the DEM snow (grains + sintered bonds)
+  particle_radius_m: 0.007        # coarse-graining choice (paper: 0.002 m); see README "Resolution"
+  radius_spread: 0.1              # radii uniform in r (1 +- spread)
+  density_kg_m3: 600.0            # grain density (paper)
+  young_modulus_Pa: 1.0e+7         # grain modulus (paper: 1e8; softened 10x for a 3.2x larger dt)
+  poisson_ratio: 0.3
+  restitution: 0.3
+  friction: 0.5
+  rolling_friction: 0.1
+  rolling_model: epsd             # cdt | epsd | none (epsd has a true static state)
+  rolling_damping: 0.3            # EPSD rolling dashpot ratio
+  cohesion_energy_density_J_m3: 2.0e+4   # SJKR cohesion, active while the bed forms
+  bonds:                          # parallel (sintered) bonds glued when the bed is made
+    enabled: true
+    young_modulus_Pa: 5.0e+6
+    stiffness_ratio: 2.5
+    radius_ratio: 0.5
+    tensile_strength_Pa: 1.0e+5
+    shear_strength_Pa: 1.0e+5
+    damping: 0.2
+    gap_tolerance: 0.05
+
+rubber:                           # tire tread (rigid body; its modulus enters the Hertz E*)
+  young_modulus_Pa: 1.0e+7
+  poisson_ratio: 0.45
+steel:                            # the Bekker plate
+  young_modulus_Pa: 2.0e+11
+  poisson_ratio: 0.3
+
+contact:                          # pair properties (override the geometric-mean mixing)
+  snow_rubber: {restitution: 0.3, friction: 0.6, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
+  snow_steel:  {restitution: 0.3, friction: 0.3, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
+
+plate_test:                       # Bekker flat-plate test (paper §2.3.1)
+  radii_m: [0.10, 0.15, 0.20]
+  loads_N: [1000, 2000, 3000, 4000, 5000]
+  bed_length_m: 1.0
+  bed_width_m: 1.0
+  bed_depth_m: 0.2
+  plate_thickness_m: 0.02
+  plate_mass_kg: 10.0
+  load_ramp_s: 0.15
+  max_time_s: 1.0
+  equilibrium_speed_m_s: 0.002    # plate speed below this ...
+  equilibrium_force_tolerance: 0.02   # ... and |F_contact - F_load| / F_load below this
+  equilibrium_hold_s: 0.05        # for this long => equilibrium
+  seed: 0
+  control_deep_bed: true          # one extra run (largest load, smallest radius) on a bed twice as deep
+
+tire_test:                        # tire driven over the snow bed (paper §2.3.2)
+  size_code: "205/55R16"
+  shoulder_radius_m: 0.02
+  loads_N: [3000, 4000, 5000]
+  slips: [0.05, 0.08, 0.10, 0.12, 0.15]
+  repeats: 15                     # one bed per repeat seed, shared by all cells
+  speed_m_s: 3.0
+  bed_length_m: 2.0
+  bed_width_m: 0.4
+  bed_depth_m: 0.12
+  tire_mass_kg: 20.0
+  drop_time_s: 0.15               # settle under the dead load before driving
+  travel_m: 1.2                   # distance driven (steady window detected inside it)
+  steady_window_s: 0.1
+  seed: 100
+
+dem:
+  dt_fraction: 0.2                # of the Rayleigh step of the smallest grain
+  skin_fraction: 0.2              # Verlet skin as a fraction of the mean radius
+  output_interval_s: 0.002        # time-series sampling
+  threads: 1                      # per DEM job (Snakemake runs jobs in parallel)
+
+recording:
+  enabled: true
+  frame_interval_s: 0.01
+  max_particles: 3000
+  color_by: displacement_z        # displacement_z | speed
+
+models:
+  epsilon: consistent             # mean-pressure correction: a number, or "consistent"
+  rebound_ratio_source: dem       # dem (measured lambda) | a number in [0, 1]
+
+analysis:
+  confidence: 0.95                # level of every reported interval (fits, cell means, model card)
+
+export:                           # traction-control export (model_card.json + lookup_table.csv)
+  lookup_n_loads: 11              # grid points over the studied load range (no extrapolation)
+  lookup_n_slips: 11              # grid points over the studied slip range
+
+figures:
+  dpi: 150                        # PNG resolution [dots per inch]
+
+resources:                        # per-job requests for cluster executors (profiles/slurm) and --resources
+  dem_mem_mb: 2000                # one DEM job (bed packing, plate or tire run) [MB]
+  bed_runtime_min: 30             # wall-time request of one bed packing [min]
+  plate_runtime_min: 30           # ... of one plate run [min]
+  tire_runtime_min: 60            # ... of one tire run [min]
+  analysis_mem_mb: 2000           # one analysis, figure or report job [MB]

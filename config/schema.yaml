@@ -1,0 +1,568 @@
+# JSON schema (draft 2020-12, written in YAML) of the tiresnow study configuration.
+#
+# Checked by Snakemake's validate() in workflow/rules/common.smk and by tiresnow.config.load_config
+# (which also runs the cross-key checks listed in tiresnow/config.py). Every key is documented with
+# its unit; SI throughout; the unit is also the key's suffix (_m, _N, _Pa, _s, _kg, _J_m3, ...).
+# Every key has a default equal to config/config.yaml (tests/workflow/test_config.py keeps them in
+# step), so a config file may set only the keys it changes. Unknown keys are errors.
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: tiresnow study configuration
+type: object
+additionalProperties: false
+default: {}
+properties:
+
+  run:
+    description: "Study name; every output goes under results/{run}/ so studies never overwrite each other."
+    type: string
+    pattern: "^[A-Za-z0-9][A-Za-z0-9_.-]*$"
+    maxLength: 64
+    default: default
+
+  snow:
+    description: "The DEM snow: spherical grains with Hertz-Mindlin contact, rolling resistance, SJKR cohesion and sintered parallel bonds."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      particle_radius_m:
+        description: "Mean grain radius [m]; the coarse-graining knob (paper: 0.002 m). The rigs refuse radii below their fidelity floors."
+        type: number
+        exclusiveMinimum: 0.0005
+        maximum: 0.05
+        default: 0.007
+      radius_spread:
+        description: "Radii drawn uniformly in r (1 +- spread) [-]."
+        type: number
+        minimum: 0.0
+        maximum: 0.5
+        default: 0.1
+      density_kg_m3:
+        description: "Grain (solid) density [kg/m^3] (paper: 600)."
+        type: number
+        minimum: 50.0
+        maximum: 1000.0
+        default: 600.0
+      young_modulus_Pa:
+        description: "Grain Young's modulus [Pa] (paper: 1e8)."
+        type: number
+        minimum: 1.0e+4
+        maximum: 1.0e+10
+        default: 1.0e+7
+      poisson_ratio:
+        description: "Grain Poisson ratio [-]."
+        type: number
+        minimum: 0.0
+        exclusiveMaximum: 0.5
+        default: 0.3
+      restitution:
+        description: "Grain-grain coefficient of restitution [-]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+        default: 0.3
+      friction:
+        description: "Grain-grain Coulomb sliding friction coefficient [-]."
+        type: number
+        minimum: 0.0
+        maximum: 2.0
+        default: 0.5
+      rolling_friction:
+        description: "Grain-grain rolling friction coefficient [-]."
+        type: number
+        minimum: 0.0
+        maximum: 1.0
+        default: 0.1
+      rolling_model:
+        description: "Rolling resistance law: cdt (constant directional torque), epsd (elastic-plastic spring-dashpot, has a true static state) or none."
+        enum: [cdt, epsd, none]
+        default: epsd
+      rolling_damping:
+        description: "EPSD rolling dashpot ratio [-]."
+        type: number
+        minimum: 0.0
+        maximum: 1.0
+        default: 0.3
+      cohesion_energy_density_J_m3:
+        description: "SJKR cohesion energy density [J/m^3], active while the bed forms."
+        type: number
+        minimum: 0.0
+        maximum: 1.0e+7
+        default: 2.0e+4
+      bonds:
+        description: "Parallel (sintered) bonds glued between touching grains when the bed is made."
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          enabled:
+            description: "Glue bonds at bonding time (false: a cohesive but unbonded bed)."
+            type: boolean
+            default: true
+          young_modulus_Pa:
+            description: "Bond Young's modulus [Pa]."
+            type: number
+            minimum: 1.0e+3
+            maximum: 1.0e+10
+            default: 5.0e+6
+          stiffness_ratio:
+            description: "Bond normal-to-shear stiffness ratio [-]."
+            type: number
+            minimum: 0.1
+            maximum: 10.0
+            default: 2.5
+          radius_ratio:
+            description: "Bond radius as a fraction of the smaller grain radius [-]."
+            type: number
+            exclusiveMinimum: 0.0
+            maximum: 1.0
+            default: 0.5
+          tensile_strength_Pa:
+            description: "Bond tensile strength [Pa]; a bond breaks above it."
+            type: number
+            minimum: 0.0
+            maximum: 1.0e+9
+            default: 1.0e+5
+          shear_strength_Pa:
+            description: "Bond shear strength [Pa]; a bond breaks above it."
+            type: number
+            minimum: 0.0
+            maximum: 1.0e+9
+            default: 1.0e+5
+          damping:
+            description: "Bond damping ratio [-]."
+            type: number
+            minimum: 0.0
+            maximum: 1.0
+            default: 0.2
+          gap_tolerance:
+            description: "Grains closer than this fraction of the mean radius are bonded [-]."
+            type: number
+            minimum: 0.0
+            maximum: 1.0
+            default: 0.05
+
+  rubber:
+    description: "Tire tread (a rigid body; its modulus enters the Hertz effective modulus E*)."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      young_modulus_Pa:
+        description: "Tread Young's modulus [Pa]."
+        type: number
+        minimum: 1.0e+5
+        maximum: 1.0e+10
+        default: 1.0e+7
+      poisson_ratio:
+        description: "Tread Poisson ratio [-]."
+        type: number
+        minimum: 0.0
+        exclusiveMaximum: 0.5
+        default: 0.45
+
+  steel:
+    description: "The Bekker plate (a rigid body; its modulus enters the Hertz effective modulus E*)."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      young_modulus_Pa:
+        description: "Plate Young's modulus [Pa]."
+        type: number
+        minimum: 1.0e+8
+        maximum: 1.0e+12
+        default: 2.0e+11
+      poisson_ratio:
+        description: "Plate Poisson ratio [-]."
+        type: number
+        minimum: 0.0
+        exclusiveMaximum: 0.5
+        default: 0.3
+
+  contact:
+    description: "Pair properties of snow against the bodies (override the geometric-mean mixing)."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      snow_rubber:
+        $ref: "#/$defs/pair"
+        default: {restitution: 0.3, friction: 0.6, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
+      snow_steel:
+        $ref: "#/$defs/pair"
+        default: {restitution: 0.3, friction: 0.3, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
+
+  plate_test:
+    description: "Bekker flat-plate sinkage test (paper 2.3.1): rigid disks under ramped dead loads on a settled bed."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      radii_m:
+        description: "Plate radii [m]; at least two sizes separate k_c from k_phi (paper: 0.10, 0.15, 0.20)."
+        type: array
+        items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0}
+        minItems: 2
+        uniqueItems: true
+        default: [0.10, 0.15, 0.20]
+      loads_N:
+        description: "Dead loads [N] (paper: 1-5 kN)."
+        type: array
+        items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+6}
+        minItems: 2
+        uniqueItems: true
+        default: [1000, 2000, 3000, 4000, 5000]
+      bed_length_m:
+        description: "Plate bed length (x) [m] (paper: 1.0)."
+        type: number
+        minimum: 0.05
+        maximum: 10.0
+        default: 1.0
+      bed_width_m:
+        description: "Plate bed width (y) [m] (paper: 1.0)."
+        type: number
+        minimum: 0.05
+        maximum: 10.0
+        default: 1.0
+      bed_depth_m:
+        description: "Plate bed depth [m] (paper: 0.2)."
+        type: number
+        minimum: 0.02
+        maximum: 5.0
+        default: 0.2
+      plate_thickness_m:
+        description: "Disk thickness [m] (a solid disk, so grains cannot end up on top of a sheet)."
+        type: number
+        minimum: 0.001
+        maximum: 0.5
+        default: 0.02
+      plate_mass_kg:
+        description: "Disk mass [kg]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1000.0
+        default: 10.0
+      load_ramp_s:
+        description: "Time over which the dead load ramps from 0 to its value [s]."
+        type: number
+        minimum: 0.0
+        maximum: 10.0
+        default: 0.15
+      max_time_s:
+        description: "Simulated-time limit of one plate run [s]; a run that hits it without equilibrium is flagged, not used."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 100.0
+        default: 1.0
+      equilibrium_speed_m_s:
+        description: "Equilibrium: plate speed below this [m/s] ..."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+        default: 0.002
+      equilibrium_force_tolerance:
+        description: "... and |F_contact - F_load| / F_load below this [-] ..."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 0.5
+        default: 0.02
+      equilibrium_hold_s:
+        description: "... both held for this long [s]."
+        type: number
+        minimum: 0.0
+        maximum: 10.0
+        default: 0.05
+      seed:
+        description: "Packing seed of the plate bed [-]."
+        type: integer
+        minimum: 0
+        maximum: 2147483647
+        default: 0
+      control_deep_bed:
+        description: "Run one extra plate test (largest load, smallest radius) on a bed twice as deep, to show the floor's share."
+        type: boolean
+        default: true
+
+  tire_test:
+    description: "Tire driven over the snow bed at a dead vertical load and a fixed slip (paper 2.3.2)."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      size_code:
+        description: "ISO metric tire size code, width mm / aspect % R rim inch (paper: 205/55R16, B = 0.205 m, R = 0.316 m)."
+        type: string
+        default: "205/55R16"
+      shoulder_radius_m:
+        description: "Rounding radius of the tread shoulders [m]."
+        type: number
+        minimum: 0.0
+        maximum: 0.2
+        default: 0.02
+      loads_N:
+        description: "Vertical dead loads Fz [N] (paper: 3000, 4000, 5000)."
+        type: array
+        items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+5}
+        minItems: 2
+        uniqueItems: true
+        default: [3000, 4000, 5000]
+      slips:
+        description: "Longitudinal slips s = (omega R - v) / v [-] (paper: 0.05-0.15)."
+        type: array
+        items: {type: number, minimum: 0.0, maximum: 1.0}
+        minItems: 2
+        uniqueItems: true
+        default: [0.05, 0.08, 0.10, 0.12, 0.15]
+      repeats:
+        description: "Repeated runs per (load, slip) cell [-]; repeat k uses bed seed tire_test.seed + k, shared by all cells (paper: 15)."
+        type: integer
+        minimum: 1
+        maximum: 1000
+        default: 15
+      speed_m_s:
+        description: "Ground speed v of the wheel centre [m/s] (paper: 3)."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 50.0
+        default: 3.0
+      bed_length_m:
+        description: "Tire bed length (x, driving direction) [m] (paper: 2.0)."
+        type: number
+        minimum: 0.1
+        maximum: 20.0
+        default: 2.0
+      bed_width_m:
+        description: "Tire bed width (y) [m] (paper: 0.4)."
+        type: number
+        minimum: 0.05
+        maximum: 10.0
+        default: 0.4
+      bed_depth_m:
+        description: "Tire bed depth [m] (paper: 0.12)."
+        type: number
+        minimum: 0.02
+        maximum: 5.0
+        default: 0.12
+      tire_mass_kg:
+        description: "Tire (wheel) mass [kg]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1000.0
+        default: 20.0
+      drop_time_s:
+        description: "Settling time under the dead load before driving [s]."
+        type: number
+        minimum: 0.0
+        maximum: 10.0
+        default: 0.15
+      travel_m:
+        description: "Distance driven [m]; the steady window is detected inside it."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 100.0
+        default: 1.2
+      steady_window_s:
+        description: "Length of the sliding window used to detect steady state [s]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 10.0
+        default: 0.1
+      seed:
+        description: "Packing seed of repeat 0's tire bed [-]."
+        type: integer
+        minimum: 0
+        maximum: 2147483647
+        default: 100
+
+  dem:
+    description: "DEM numerics."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      dt_fraction:
+        description: "Time step as a fraction of the Rayleigh step of the smallest grain [-]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+        default: 0.2
+      skin_fraction:
+        description: "Verlet skin as a fraction of the mean radius [-]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 2.0
+        default: 0.2
+      output_interval_s:
+        description: "Time-series sampling interval [s]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+        default: 0.002
+      threads:
+        description: "Threads per DEM job [-] (Snakemake runs jobs in parallel and may grant fewer)."
+        type: integer
+        minimum: 1
+        maximum: 256
+        default: 1
+
+  recording:
+    description: "rerun (.rrd) recording of every DEM run, next to its time series."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled:
+        description: "Write recording.rrd for every DEM run."
+        type: boolean
+        default: true
+      frame_interval_s:
+        description: "Simulated time between particle frames [s]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 10.0
+        default: 0.01
+      max_particles:
+        description: "Largest particle subset recorded per frame [-] (bounds the file size, ~16 bytes/particle/frame)."
+        type: integer
+        minimum: 0
+        maximum: 10000000
+        default: 3000
+      color_by:
+        description: "Particle colour: vertical displacement or speed."
+        enum: [displacement_z, speed]
+        default: displacement_z
+
+  models:
+    description: "Settings of the terramechanics models compared with the DEM."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      epsilon:
+        description: >-
+          Mean-pressure correction epsilon = sigma_0 / p_mean of the theoretical model [-]: a number
+          in [1, 10], or "consistent": the value that makes it carry the classical rigid-wheel load,
+          evaluated at the median DEM steady sinkage of the study (tiresnow.terramechanics.consistent_epsilon).
+        oneOf:
+          - const: consistent
+          - {type: number, minimum: 1.0, maximum: 10.0}
+        default: consistent
+      rebound_ratio_source:
+        description: >-
+          Rebound ratio lambda = h1/h0 of the improved model: "dem" (each cell's DEM-measured mean)
+          or one number in [0, 1] for every cell [-].
+        oneOf:
+          - const: dem
+          - {type: number, minimum: 0.0, maximum: 1.0}
+        default: dem
+
+  analysis:
+    description: "Statistics of the study."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      confidence:
+        description: "Confidence level of every reported interval [-]."
+        type: number
+        minimum: 0.5
+        maximum: 0.999
+        default: 0.95
+
+  export:
+    description: "Traction-control export: model_card.json and a lookup table over (Fz, s)."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      lookup_n_loads:
+        description: "Lookup grid points over the studied load range (no extrapolation) [-]."
+        type: integer
+        minimum: 2
+        maximum: 1000
+        default: 11
+      lookup_n_slips:
+        description: "Lookup grid points over the studied slip range (no extrapolation) [-]."
+        type: integer
+        minimum: 2
+        maximum: 1000
+        default: 11
+
+  figures:
+    description: "Figure output."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      dpi:
+        description: "Raster resolution of the PNG figures [dots per inch]."
+        type: integer
+        minimum: 50
+        maximum: 600
+        default: 150
+
+  resources:
+    description: "Per-job resource requests, used by cluster executors (profiles/slurm) and --resources."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      dem_mem_mb:
+        description: "Memory of one DEM job (bed packing, plate or tire run) [MB]."
+        type: integer
+        minimum: 100
+        maximum: 1000000
+        default: 2000
+      bed_runtime_min:
+        description: "Wall-time request of one bed packing [min]."
+        type: integer
+        minimum: 1
+        maximum: 100000
+        default: 30
+      plate_runtime_min:
+        description: "Wall-time request of one plate run [min]."
+        type: integer
+        minimum: 1
+        maximum: 100000
+        default: 30
+      tire_runtime_min:
+        description: "Wall-time request of one tire run [min]."
+        type: integer
+        minimum: 1
+        maximum: 100000
+        default: 60
+      analysis_mem_mb:
+        description: "Memory of one analysis, figure or report job [MB]."
+        type: integer
+        minimum: 100
+        maximum: 1000000
+        default: 2000
+
+$defs:
+  pair:
+    description: "Contact properties of a snow-body pair."
+    type: object
+    additionalProperties: false
+    required: [restitution, friction, rolling_friction, cohesion_energy_density_J_m3]
+    properties:
+      restitution:
+        description: "Coefficient of restitution [-]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+      friction:
+        description: "Coulomb sliding friction coefficient [-]."
+        type: number
+        minimum: 0.0
+        maximum: 2.0
+      rolling_friction:
+        description: "Rolling friction coefficient [-]."
+        type: number
+        minimum: 0.0
+        maximum: 1.0
+      cohesion_energy_density_J_m3:
+        description: "SJKR cohesion energy density [J/m^3]."
+        type: number
+        minimum: 0.0
+        maximum: 1.0e+7

@@ -1,0 +1,40 @@
+# A tiny study that CI runs end to end in a few minutes (.ci/smoke):
+# 2 plate radii x 2 loads (+ the deep-bed control), 2 loads x 2 slips x 2 repeats of the tire.
+# Large grains, small beds, short travel - but still above the rigs' fidelity floors.
+# Its numbers test the plumbing, not the snow. Keys not set here come from config/config.yaml.
+run: smoke
+
+snow:
+  particle_radius_m: 0.007        # the coarsest the tire's contact-length floor allows (8 diameters over
+                                  # the contact at 21 mm sinkage: r <= 0.0071 m); beds stay small instead
+
+plate_test:
+  radii_m: [0.10, 0.15]
+  loads_N: [1000, 2000]
+  bed_length_m: 0.4
+  bed_width_m: 0.4
+  bed_depth_m: 0.1
+  max_time_s: 1.5                 # the small bonded bed rings longer; relaxed tolerances below: the
+  equilibrium_speed_m_s: 0.005    # smoke tests the plumbing, and every fit needs >= 2 radii at rest
+  equilibrium_force_tolerance: 0.05
+
+tire_test:
+  loads_N: [3000, 5000]           # the paper's extremes, so summary.md can put its medians beside ours
+  slips: [0.05, 0.15]
+  repeats: 2
+  bed_length_m: 0.8
+  bed_width_m: 0.3
+  bed_depth_m: 0.1
+  travel_m: 0.25                  # fits the 0.8 m bed (the rig starts the tire 0.19 m in and needs R at the end)
+  steady_window_s: 0.03           # the drive lasts 0.083 s; the default 0.1 s window could never fit
+
+recording:
+  frame_interval_s: 0.02
+  max_particles: 1000
+
+export:
+  lookup_n_loads: 3
+  lookup_n_slips: 3
+
+figures:
+  dpi: 80
