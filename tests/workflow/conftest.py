@@ -1,0 +1,99 @@
+"""Synthetic rig outputs for the workflow tests: summaries and time series with the keys of the rig
+contract (tiresnow/rigs), generated from known laws plus noise, so the aggregation, fits, figures
+and scripts can be tested without running the DEM."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tiresnow.terramechanics import BekkerParams, circular_plate_sinkage, parse_tire_size
+
+SOIL = BekkerParams(k_c=2.0e4, k_phi=8.0e5, n=1.1)
+POWER = {"a": 1.5e-3, "b": 0.33, "c": 0.6}
+TIRE = parse_tire_size("205/55R16")
+
+
+def plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000, 4000, 5000), *, depth=0.2,
+                    deep=True, seed=0, noise=0.01):
+    rng = np.random.default_rng(seed)
+    out = []
+    cells = [(r, f, False) for r in radii for f in loads]
+    if deep:
+        cells.append((min(radii), max(loads), True))
+    for r, f, is_deep in cells:
+        z = circular_plate_sinkage(f, r, SOIL) * (1 + noise * rng.standard_normal()) * (0.97 if is_deep else 1.0)
+        out.append({
+            "radius_m": r, "load_N": float(f), "sinkage_m": z, "pressure_Pa": f / (math.pi * r * r),
+            "equilibrium": True, "bed_depth_m": 2 * depth if is_deep else depth, "deep_bed": is_deep,
+            "n_particles": 20000, "dt_s": 2e-6, "sim_time_s": 0.6, "wall_time_s": 30.0, "bonds_broken": 12,
+        })
+    return out
+
+
+def tire_summaries(loads=(3000, 4000, 5000), slips=(0.05, 0.08, 0.1, 0.12, 0.15), repeats=3, *, seed=0,
+                   noise=0.03, unsteady=()):
+    rng = np.random.default_rng(seed)
+    out = []
+    for f in loads:
+        for s in slips:
+            for k in range(repeats):
+                e = 1 + noise * rng.standard_normal()
+                h = POWER["a"] * f ** POWER["b"] * (1 - POWER["c"] * s) * e
+                lam = float(np.clip(0.3 + 0.5 * s + 0.02 * rng.standard_normal(), 0, 1))
+                mu = 0.2 + 0.3 * s + 0.01 * rng.standard_normal()
+                rx = 0.05 * f * (1 + 0.05 * rng.standard_normal())
+                out.append({
+                    "load_N": float(f), "slip": s, "repeat": k, "steady": (f, s, k) not in unsteady,
+                    "steady_start_s": 0.2, "sinkage_m": h, "sinkage_std_m": 0.05 * h,
+                    "vertical_force_N": f * (1 + 0.01 * rng.standard_normal()), "vertical_force_std_N": 0.05 * f,
+                    "motion_resistance_N": rx, "motion_resistance_std_N": 0.1 * rx,
+                    "traction_N": mu * f + rx, "traction_std_N": 10.0, "longitudinal_force_N": mu * f,
+                    "torque_Nm": (mu * f + rx) * TIRE.unloaded_radius, "mu_eq": mu, "mu_eq_std": 0.01,
+                    "h1_m": lam * h, "rebound_ratio": lam, "rebound_ratio_std": 0.05,
+                    "n_particles": 50000, "dt_s": 2e-6, "sim_time_s": 0.55, "wall_time_s": 60.0,
+                    "bonds_broken": 300, "radius_m": TIRE.unloaded_radius, "width_m": TIRE.width,
+                })
+    return out
+
+
+def tire_timeseries(summary, n=60):
+    t = np.linspace(0, summary["sim_time_s"], n)
+    h = summary["sinkage_m"] * (1 - np.exp(-t / 0.05))
+    return pd.DataFrame({
+        "time_s": t, "x_m": 3.0 * np.clip(t - 0.15, 0, None), "sinkage_m": h,
+        "vertical_force_N": np.full(n, summary["vertical_force_N"]),
+        "longitudinal_force_N": np.full(n, summary["longitudinal_force_N"]),
+        "motion_resistance_N": np.full(n, summary["motion_resistance_N"]), "traction_N": np.full(n, summary["traction_N"]),
+        "torque_Nm": np.full(n, summary["torque_Nm"]), "mu_eq": np.full(n, summary["mu_eq"]),
+        "h1_m": summary["rebound_ratio"] * h, "rebound_ratio": np.full(n, summary["rebound_ratio"]),
+    })
+
+
+def plate_timeseries(summary, n=40):
+    t = np.linspace(0, summary["sim_time_s"], n)
+    return pd.DataFrame({"time_s": t, "depth_m": summary["sinkage_m"] * (1 - np.exp(-t / 0.05)),
+                         "contact_force_N": np.full(n, summary["load_N"]), "velocity_m_s": np.zeros(n),
+                         "load_N": np.full(n, summary["load_N"])})
+
+
+def write_run(directory: Path, summary: dict, series: pd.DataFrame):
+    directory.mkdir(parents=True, exist_ok=True)
+    (directory / "summary.json").write_text(json.dumps(summary))
+    series.to_csv(directory / "timeseries.csv", index=False)
+    (directory / "recording.rrd").write_bytes(b"synthetic")
+
+
+@pytest.fixture
+def plates():
+    return plate_summaries()
+
+
+@pytest.fixture
+def tires():
+    return tire_summaries()
