@@ -1,0 +1,181 @@
+"""The Snakemake workflow: dry run on the default config (the full design), lint, bad config stops
+before any job with one line, and the analysis half end to end on synthetic rig outputs."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from conftest import plate_summaries, plate_timeseries, tire_summaries, tire_timeseries, write_run
+
+ROOT = Path(__file__).resolve().parents[2]
+SNAKEFILE = ROOT / "Snakefile"
+DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_run"}
+
+
+def snakemake(*args, cwd=ROOT, check=True):
+    proc = subprocess.run(["snakemake", "--snakefile", str(SNAKEFILE), *args], cwd=cwd, capture_output=True,
+                          text=True, timeout=600)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+def job_counts(text: str) -> dict:
+    """Job stats table of a (dry) run: rule -> count."""
+    block = text.split("Job stats:", 1)[1]
+    counts = {}
+    for line in block.splitlines()[3:]:
+        m = re.match(r"^(\w+)\s+(\d+)$", line.strip())
+        if not m:
+            break
+        counts[m[1]] = int(m[2])
+    return counts
+
+
+def test_dry_run_default_config_is_the_papers_design():
+    proc = snakemake("-n", "--cores", "2", "--quiet", "rules")
+    counts = job_counts(proc.stdout + proc.stderr)
+    assert counts["tire_run"] == 3 * 5 * 15
+    assert counts["plate_run"] == 3 * 5 + 1  # + the deep-bed control
+    assert counts["pack_tire_bed"] == 15 and counts["pack_plate_bed"] == 2
+    assert counts["warmup"] == 1
+
+
+def test_lint():
+    proc = snakemake("--lint")
+    assert "Congratulations" in proc.stdout + proc.stderr
+
+
+@pytest.mark.parametrize("override, path", [
+    ({"snow": {"particle_radius_m": -1}}, "snow.particle_radius_m"),
+    ({"tire_test": {"slipz": [0.1, 0.2]}}, "tire_test.slipz"),
+    ({"snow": {"particle_radius_m": 0.03}}, "snow.particle_radius_m"),  # a rig fidelity floor
+])
+def test_bad_config_stops_before_any_job(tmp_path, override, path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(override))
+    proc = snakemake("-n", "--cores", "1", "--configfile", str(bad), check=False)
+    assert proc.returncode != 0
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("ConfigError:")]
+    assert len(lines) == 1 and path in lines[0], proc.stderr
+    assert "Job stats" not in proc.stdout + proc.stderr
+
+
+def token(x):
+    x = float(x)
+    return str(int(x)) if x.is_integer() else repr(x)
+
+
+@pytest.fixture(scope="module")
+def synthetic_study(tmp_path_factory):
+    """A work directory whose DEM outputs are synthetic, so that only the analysis rules run."""
+    work = tmp_path_factory.mktemp("study")
+    shutil.copytree(ROOT / "config", work / "config")
+    cfg = {
+        "run": "synthetic",
+        "plate_test": {"radii_m": [0.1, 0.15, 0.2], "loads_N": [1000, 2000, 3000]},
+        "tire_test": {"loads_N": [3000, 4000, 5000], "slips": [0.05, 0.1, 0.15], "repeats": 2},
+        "export": {"lookup_n_loads": 4, "lookup_n_slips": 3},
+        "figures": {"dpi": 50},
+    }
+    (work / "synthetic.yaml").write_text(yaml.safe_dump(cfg))
+    r = work / "results" / "synthetic"
+    (r / "dem").mkdir(parents=True)
+    (r / "dem" / "numba_warmup.json").write_text("{}")
+    beds = r / "beds"
+    beds.mkdir()
+    for name, info in [("plate_standard", {"deep": False, "repeat": None}), ("plate_deep", {"deep": True, "repeat": None}),
+                       *[(f"tire_rep{k}", {"deep": False, "repeat": k}) for k in range(2)]]:
+        (beds / f"{name}.npz").write_bytes(b"synthetic")
+        (beds / f"{name}.json").write_text(json.dumps({**info, "bulk_density_kg_m3": 320.0}))
+    for s in plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000)):
+        bed = "deep" if s["deep_bed"] else "standard"
+        write_run(r / "plate" / bed / f"radius{token(s['radius_m'])}m_load{token(s['load_N'])}N", s, plate_timeseries(s))
+    for s in tire_summaries(loads=(3000, 4000, 5000), slips=(0.05, 0.1, 0.15), repeats=2,
+                            unsteady={(4000.0, 0.1, 1)}):
+        write_run(r / "tire" / f"load{token(s['load_N'])}N_slip{token(s['slip'])}_rep{s['repeat']}", s, tire_timeseries(s))
+    dry = snakemake("-n", "--cores", "2", "--configfile", "synthetic.yaml", cwd=work)
+    counts = job_counts(dry.stdout + dry.stderr)
+    snakemake("--cores", "2", "--configfile", "synthetic.yaml", cwd=work)
+    return work, r, counts
+
+
+def test_synthetic_study_runs_only_the_analysis(synthetic_study):
+    _, _, counts = synthetic_study
+    assert not DEM_RULES & set(counts), counts
+    assert {"collect_plate_runs", "fit_bekker", "collect_tire_runs", "predict_models", "fit_response_surface",
+            "export_model_card", "plot_plate", "plot_sinkage_time", "plot_tire_steady", "plot_response_surface",
+            "summarize"} <= set(counts)
+
+
+def test_synthetic_study_outputs_are_consistent(synthetic_study):
+    work, r, _ = synthetic_study
+    runs = pd.read_csv(r / "tire" / "steady_state.csv")
+    assert len(runs) == 3 * 3 * 2 and runs["steady"].sum() == 17
+    assert len(pd.read_parquet(r / "tire" / "steady_state.parquet")) == len(runs)
+    cells = pd.read_csv(r / "tire" / "steady_cells.csv")
+    assert len(cells) == 9 and cells["n_runs"].sum() == 17
+    plates = pd.read_csv(r / "calibration" / "plate_runs.csv")
+    assert len(plates) == 3 * 3 + 1
+    fit = json.loads((r / "calibration" / "bekker.json").read_text())["fit"]
+    assert all(isinstance(fit[k], float) for k in ("k_c", "k_phi", "n"))
+    card = json.loads((r / "export" / "model_card.json").read_text())
+    assert card["run"] == "synthetic" and len(card["config_hash"]) == 64
+    assert card["sinkage_quadratic"] is not None  # 3 x 3 levels: the quadratic surface is identified
+    lookup = pd.read_csv(r / "export" / "lookup_table.csv")
+    assert len(lookup) == 4 * 3 and lookup.notna().all().all()
+    summary = (r / "summary.md").read_text()
+    assert "23.4 mm" in summary and "17 of 18 reached steady state" in summary
+    for name in ("plate_sinkage", "pressure_sinkage", "sinkage_time", "sinkage_boxplot", "forces_vs_slip",
+                 "friction_vs_slip", "response_surface"):
+        assert (r / "figures" / f"{name}.png").stat().st_size > 5000
+    for rule in ("fit_bekker", "summarize", "plot_plate"):
+        assert (r / "benchmarks" / f"{rule}.tsv").is_file() and (r / "logs" / f"{rule}.log").is_file()
+    assert not list(r.rglob("*.part*")), "temporary files left behind"
+
+
+def test_synthetic_study_is_up_to_date_after_a_run(synthetic_study):
+    work, _, _ = synthetic_study
+    proc = snakemake("-n", "--cores", "2", "--configfile", "synthetic.yaml", cwd=work)
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_synthetic_study_report(synthetic_study):
+    work, r, _ = synthetic_study
+    snakemake("--cores", "1", "--configfile", "synthetic.yaml", "--report", str(r / "report.zip"), cwd=work)
+    assert (r / "report.zip").stat().st_size > 50_000
+
+
+def test_script_runs_alone(synthetic_study):
+    """A script runs outside Snakemake on the job its rule defines (for debugging)."""
+    work, r, _ = synthetic_study
+    out = r / "analysis" / "response_surface.txt"
+    out.unlink()
+    proc = subprocess.run(["python", str(ROOT / "workflow" / "scripts" / "fit_response_surface.py"),
+                           "--configfile", "synthetic.yaml"], cwd=work, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "Power law" in out.read_text()
+
+
+def test_atomic_write_leaves_nothing_on_failure(tmp_path):
+    import sys
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    from _helpers import atomic_path, write_json
+
+    target = tmp_path / "x.json"
+    with pytest.raises(RuntimeError):
+        with atomic_path(target) as tmp:
+            tmp.write_text("half")
+            raise RuntimeError("killed")
+    assert list(tmp_path.iterdir()) == []
+    write_json(target, {"a": float("nan")})
+    assert json.loads(target.read_text()) == {"a": None}

@@ -1,0 +1,157 @@
+# Configuration check, wildcards, paths and helpers shared by every stage.
+#
+# The config is validated before any job: first by tiresnow.config (one line naming the key path
+# and the allowed range, plus cross-key checks and the rigs' fidelity floors), then by Snakemake's
+# validate() on the same schema (which also fills the schema defaults into `config`).
+
+import sys
+
+from snakemake.utils import validate
+
+from tiresnow.config import ConfigError, check_fidelity, config_hash, validate_config
+
+try:
+    _checked = validate_config(config)
+    check_fidelity(_checked)
+except ConfigError as _err:
+    sys.exit(f"ConfigError: {_err}")
+config.update(_checked)
+
+
+validate(config, "../../config/schema.yaml")
+
+
+RDIR = f"results/{config['run']}"
+LOGS = f"{RDIR}/logs"
+BENCH = f"{RDIR}/benchmarks"
+CONFIG_HASH = config_hash(config)
+ENV = "../envs/tiresnow.yaml"
+WARMUP = f"{RDIR}/dem/numba_warmup.json"
+RECORDING = config["recording"]["enabled"]
+
+
+wildcard_constraints:
+    bed="standard|deep",
+    radius=r"[0-9][0-9.e+-]*",
+    load=r"[0-9][0-9.e+-]*",
+    slip=r"[0-9][0-9.e+-]*",
+    repeat=r"[0-9]+",
+
+
+def token(x):
+    """A design value as a path component that parses back to the same float: 3000 -> '3000',
+    0.15 -> '0.15' (repr round-trips exactly)."""
+    x = float(x)
+    return str(int(x)) if x.is_integer() and abs(x) < 1e15 else repr(x)
+
+
+def design_value(key, tok):
+    """The value of config list ``key`` ('plate_test.radii_m') that wildcard ``tok`` names."""
+    section, name = key.split(".")
+    for v in config[section][name]:
+        if token(v) == tok:
+            return float(v)
+    raise ValueError(f"{tok!r} is not one of {key} = {config[section][name]}")
+
+
+# --- the design ------------------------------------------------------------------------------
+
+
+def plate_cells():
+    """(bed, radius_m, load_N) of every plate run: the full design on the standard bed, plus the
+    deep-bed control (smallest radius, largest load) when plate_test.control_deep_bed."""
+    p = config["plate_test"]
+    cells = [("standard", r, f) for r in p["radii_m"] for f in p["loads_N"]]
+    if p["control_deep_bed"]:
+        cells.append(("deep", min(p["radii_m"]), max(p["loads_N"])))
+    return cells
+
+
+def plate_beds():
+    return sorted({bed for bed, _, _ in plate_cells()})
+
+
+def tire_cells():
+    t = config["tire_test"]
+    return [(f, s, k) for f in t["loads_N"] for s in t["slips"] for k in range(t["repeats"])]
+
+
+def plate_dir(bed, radius, load):
+    return f"{RDIR}/plate/{bed}/radius{token(radius)}m_load{token(load)}N"
+
+
+def tire_dir(load, slip, repeat):
+    return f"{RDIR}/tire/load{token(load)}N_slip{token(slip)}_rep{repeat}"
+
+
+PLATE_RUN = f"{RDIR}/plate/{{bed}}/radius{{radius}}m_load{{load}}N"
+TIRE_RUN = f"{RDIR}/tire/load{{load}}N_slip{{slip}}_rep{{repeat}}"
+
+
+def run_outputs(run_dir):
+    """The files a rig writes into a run directory (the recording only when enabled)."""
+    out = {"summary": f"{run_dir}/summary.json", "timeseries": f"{run_dir}/timeseries.csv"}
+    if RECORDING:
+        out["recording"] = f"{run_dir}/recording.rrd"
+    return out
+
+
+def plate_summaries(wildcards=None):
+    return [f"{plate_dir(*c)}/summary.json" for c in plate_cells()]
+
+
+def tire_summaries(wildcards=None):
+    return [f"{tire_dir(*c)}/summary.json" for c in tire_cells()]
+
+
+def tire_timeseries(wildcards=None):
+    return [f"{tire_dir(*c)}/timeseries.csv" for c in tire_cells()]
+
+
+# --- params ----------------------------------------------------------------------------------
+
+# The sections each DEM rule reads. Only these travel in its params, so that a change elsewhere
+# (models, figures, export, resources) never reruns DEM jobs. dem.threads is left out too: the
+# script sets it to the threads Snakemake grants. The design lists stay in (the rigs read them:
+# fidelity floor on the smallest plate, repeat range), so adding a load reruns that rig's jobs.
+RIG_SECTIONS = {
+    "plate_bed": ("snow", "steel", "rubber", "contact", "plate_test", "dem"),
+    "tire_bed": ("snow", "steel", "rubber", "contact", "tire_test", "dem"),
+    "plate": ("snow", "steel", "rubber", "contact", "plate_test", "dem", "recording"),
+    "tire": ("snow", "steel", "rubber", "contact", "tire_test", "dem", "recording"),
+}
+
+
+def rig_config(kind):
+    cfg = {k: config[k] for k in RIG_SECTIONS[kind]}
+    cfg["dem"] = {k: v for k, v in config["dem"].items() if k != "threads"}
+    return cfg
+
+
+def tire_geometry():
+    from tiresnow.terramechanics import parse_tire_size
+
+    size = parse_tire_size(config["tire_test"]["size_code"])
+    return {"size_code": config["tire_test"]["size_code"], "radius_m": size.unloaded_radius, "width_m": size.width}
+
+
+DEM_THREADS = config["dem"]["threads"]
+RES = config["resources"]
+
+
+# --- targets ---------------------------------------------------------------------------------
+
+FIGURES = [
+    "plate_sinkage", "pressure_sinkage", "sinkage_time", "sinkage_boxplot", "forces_vs_slip",
+    "friction_vs_slip", "response_surface",
+]
+
+
+def study_targets():
+    return [
+        f"{RDIR}/summary.md",
+        f"{RDIR}/export/model_card.json",
+        f"{RDIR}/export/lookup_table.csv",
+        f"{RDIR}/analysis/response_surface.txt",
+        *[f"{RDIR}/figures/{name}.png" for name in FIGURES],
+    ]

@@ -1,0 +1,161 @@
+# Figures (the paper's kinds) and the results summary. `snakemake --report` collects every output
+# marked report() below with its caption from workflow/report/.
+
+
+rule plot_plate:
+    """Plate sinkage vs load per radius, and the fitted pressure-sinkage law."""
+    input:
+        table=f"{RDIR}/calibration/plate_runs.csv",
+        bekker=f"{RDIR}/calibration/bekker.json",
+    output:
+        sinkage=report(
+            f"{RDIR}/figures/plate_sinkage.png",
+            caption="../report/plate_sinkage.rst",
+            category="Calibration",
+        ),
+        pressure=report(
+            f"{RDIR}/figures/pressure_sinkage.png",
+            caption="../report/pressure_sinkage.rst",
+            category="Calibration",
+        ),
+    log:
+        f"{LOGS}/plot_plate.log",
+    benchmark:
+        f"{BENCH}/plot_plate.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    params:
+        dpi=config["figures"]["dpi"],
+    conda:
+        ENV
+    script:
+        "../scripts/plot_plate.py"
+
+
+rule plot_sinkage_time:
+    """Tire sinkage vs time: one panel per slip, curves per load (median and range of repeats)."""
+    input:
+        table=f"{RDIR}/tire/steady_state.csv",
+        series=tire_timeseries,
+    output:
+        figure=report(
+            f"{RDIR}/figures/sinkage_time.png",
+            caption="../report/sinkage_time.rst",
+            category="Tire",
+        ),
+    log:
+        f"{LOGS}/plot_sinkage_time.log",
+    benchmark:
+        f"{BENCH}/plot_sinkage_time.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    params:
+        dpi=config["figures"]["dpi"],
+        cells=[(float(f), float(s), k) for f, s, k in tire_cells()],
+    conda:
+        ENV
+    script:
+        "../scripts/plot_sinkage_time.py"
+
+
+rule plot_tire_steady:
+    """Steady-sinkage boxplots with the theoretical sinkage, forces vs slip against the models,
+    and the equivalent friction coefficient against the literature band."""
+    input:
+        table=f"{RDIR}/tire/steady_state.csv",
+        cells=f"{RDIR}/tire/steady_cells.csv",
+        predictions=f"{RDIR}/analysis/model_predictions.csv",
+    output:
+        boxplot=report(
+            f"{RDIR}/figures/sinkage_boxplot.png",
+            caption="../report/sinkage_boxplot.rst",
+            category="Tire",
+        ),
+        forces=report(
+            f"{RDIR}/figures/forces_vs_slip.png",
+            caption="../report/forces_vs_slip.rst",
+            category="Models",
+        ),
+        friction=report(
+            f"{RDIR}/figures/friction_vs_slip.png",
+            caption="../report/friction_vs_slip.rst",
+            category="Tire",
+        ),
+    log:
+        f"{LOGS}/plot_tire_steady.log",
+    benchmark:
+        f"{BENCH}/plot_tire_steady.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    params:
+        dpi=config["figures"]["dpi"],
+    conda:
+        ENV
+    script:
+        "../scripts/plot_tire_steady.py"
+
+
+rule plot_response_surface:
+    """Steady sinkage vs load per slip with the fitted power-law surface, and its parity plot."""
+    input:
+        table=f"{RDIR}/tire/steady_state.csv",
+        fit=f"{RDIR}/analysis/response_surface.json",
+    output:
+        figure=report(
+            f"{RDIR}/figures/response_surface.png",
+            caption="../report/response_surface.rst",
+            category="Response surface",
+        ),
+    log:
+        f"{LOGS}/plot_response_surface.log",
+    benchmark:
+        f"{BENCH}/plot_response_surface.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    params:
+        dpi=config["figures"]["dpi"],
+        confidence=config["analysis"]["confidence"],
+    conda:
+        ENV
+    script:
+        "../scripts/plot_response_surface.py"
+
+
+rule summarize:
+    """results/{run}/summary.md: what ran, what was left out, the fits, and the paper's reported
+    numbers (REFERENCE.md section 5) beside ours."""
+    input:
+        plates=f"{RDIR}/calibration/plate_runs.csv",
+        bekker=f"{RDIR}/calibration/bekker.json",
+        table=f"{RDIR}/tire/steady_state.csv",
+        cells=f"{RDIR}/tire/steady_cells.csv",
+        predictions=f"{RDIR}/analysis/model_predictions.csv",
+        errors_dem=f"{RDIR}/analysis/model_errors_vs_dem.csv",
+        errors_theory=f"{RDIR}/analysis/model_errors_vs_theoretical.csv",
+        models=f"{RDIR}/analysis/models.json",
+        surface=f"{RDIR}/analysis/response_surface.json",
+    output:
+        summary=report(
+            f"{RDIR}/summary.md",
+            caption="../report/summary.rst",
+            category="Summary",
+        ),
+    log:
+        f"{LOGS}/summarize.log",
+    benchmark:
+        f"{BENCH}/summarize.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    params:
+        cfg=config,
+        config_hash=CONFIG_HASH,
+        confidence=config["analysis"]["confidence"],
+    conda:
+        ENV
+    script:
+        "../scripts/summarize.py"

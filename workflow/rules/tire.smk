@@ -1,0 +1,54 @@
+# Tire runs per (load, slip, repeat) and the steady-state table.
+
+
+rule tire_run:
+    """One tire DEM run: dropped under {load} N, then driven at tire_test.speed_m_s with slip
+    {slip} over the bed of repeat {repeat}; steady state detected, not assumed."""
+    input:
+        bed=f"{RDIR}/beds/tire_rep{{repeat}}.npz",
+        warmup=ancient(WARMUP),
+    output:
+        **run_outputs(TIRE_RUN),
+    log:
+        f"{LOGS}/tire_run/load{{load}}N_slip{{slip}}_rep{{repeat}}.log",
+    benchmark:
+        f"{BENCH}/tire_run/load{{load}}N_slip{{slip}}_rep{{repeat}}.tsv"
+    threads: DEM_THREADS
+    resources:
+        mem_mb=RES["dem_mem_mb"],
+        runtime=RES["tire_runtime_min"],
+    params:
+        cfg=rig_config("tire"),
+        load_N=lambda w: design_value("tire_test.loads_N", w.load),
+        slip=lambda w: design_value("tire_test.slips", w.slip),
+        repeat=lambda w: int(w.repeat),
+    conda:
+        ENV
+    script:
+        "../scripts/run_tire.py"
+
+
+rule collect_tire_runs:
+    """Every tire run's steady-state summary in one table (CSV and Parquet, steady flag kept) and
+    the per-cell means, spreads, medians and confidence intervals over the steady repeats."""
+    input:
+        summaries=tire_summaries,
+        beds=expand(f"{RDIR}/beds/tire_rep{{repeat}}.json", repeat=range(config["tire_test"]["repeats"])),
+    output:
+        table=f"{RDIR}/tire/steady_state.csv",
+        parquet=f"{RDIR}/tire/steady_state.parquet",
+        cells=f"{RDIR}/tire/steady_cells.csv",
+    log:
+        f"{LOGS}/collect_tire_runs.log",
+    benchmark:
+        f"{BENCH}/collect_tire_runs.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    params:
+        kind="tire",
+        confidence=config["analysis"]["confidence"],
+    conda:
+        ENV
+    script:
+        "../scripts/collect_runs.py"

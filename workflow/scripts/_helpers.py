@@ -1,0 +1,185 @@
+"""Plumbing shared by the workflow scripts: logging into the rule's log, atomic writes, and a
+stand-in ``snakemake`` object so that any script can run alone for debugging:
+
+    python workflow/scripts/fit_bekker.py [--configfile config/test/smoke.yaml] [wildcard=value ...]
+
+builds the job of the script's rule from the Snakefile (same inputs, outputs, params as in a
+workflow run) and runs the script on it. Each script's rule is named in its ``RULE`` constant.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import logging
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+# ------------------------------------------------------------------------------- atomic writes
+
+@contextlib.contextmanager
+def atomic_path(path):
+    """Yield a temporary path next to ``path`` (same suffix); on success it is renamed onto
+    ``path`` (``os.replace`` is atomic on one file system), on failure deleted. A file under its
+    final name is therefore always complete."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".part{path.suffix}", dir=path.parent)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def _json_default(x):
+    try:
+        import numpy as np
+
+        if isinstance(x, np.generic):
+            return x.item()
+        if isinstance(x, np.ndarray):
+            return x.tolist()
+    except ImportError:  # pragma: no cover
+        pass
+    raise TypeError(f"not JSON serializable: {type(x).__name__}")
+
+
+def write_json(path, obj):
+    """Strict JSON (NaN and infinities written as null)."""
+    from tiresnow.analysis.study import json_safe
+
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(json_safe(obj), indent=2, default=_json_default, allow_nan=False) + "\n")
+
+
+def write_text(path, text: str):
+    with atomic_path(path) as tmp:
+        tmp.write_text(text)
+
+
+def write_csv(path, frame):
+    with atomic_path(path) as tmp:
+        frame.to_csv(tmp, index=False)
+
+
+def write_parquet(path, frame):
+    with atomic_path(path) as tmp:
+        frame.to_parquet(tmp, index=False)
+
+
+def save_figure(fig, path, dpi):
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=dpi)
+
+
+def read_json(path):
+    with open(path) as fh:
+        return json.load(fh)
+
+
+# ------------------------------------------------------------------------------------- logging
+
+@contextlib.contextmanager
+def logged(snakemake):
+    """Send logging, stdout and stderr (the rigs' progress line included) to the rule's log file,
+    and log an uncaught exception there before re-raising it."""
+    log = snakemake.log[0] if len(snakemake.log) else None
+    if log is None:
+        logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+        yield logging.getLogger(snakemake.rule)
+        return
+    Path(log).parent.mkdir(parents=True, exist_ok=True)
+    with open(log, "a", buffering=1) as fh, contextlib.redirect_stdout(fh), contextlib.redirect_stderr(fh):
+        handler = logging.StreamHandler(fh)
+        handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+        root = logging.getLogger()
+        root.addHandler(handler)
+        root.setLevel(logging.INFO)
+        logging.captureWarnings(True)
+        logger = logging.getLogger(snakemake.rule)
+        try:
+            yield logger
+        except BaseException:
+            logger.exception("rule %s failed", snakemake.rule)
+            raise
+        finally:
+            root.removeHandler(handler)
+
+
+def rig_cfg(snakemake) -> dict:
+    """The rig's config (the sections in params.cfg) with dem.threads = the threads granted."""
+    import copy
+
+    cfg = copy.deepcopy(dict(snakemake.params.cfg))
+    cfg["dem"] = dict(cfg["dem"], threads=int(snakemake.threads))
+    return cfg
+
+
+def set_threads(n: int):
+    """Cap numba's thread pool at the job's threads (Snakemake may grant fewer than dem.threads)."""
+    import numba
+
+    numba.set_num_threads(max(1, min(int(n), numba.config.NUMBA_NUM_THREADS)))
+
+
+# ------------------------------------------------------------------------- running scripts alone
+
+def mock_snakemake(rulename: str, configfiles=(), **wildcards):
+    """A ``snakemake`` object for rule ``rulename`` built from the Snakefile, as in a workflow run.
+    The work directory is the current one if it holds config/config.yaml, else the repository
+    root; input, output and log paths come back absolute."""
+    import snakemake as sm
+    from snakemake.api import SnakemakeApi
+    from snakemake.script import Snakemake
+    from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings, ResourceSettings
+
+    cwd = Path.cwd()
+    workdir = cwd if (cwd / "config" / "config.yaml").is_file() else ROOT
+    configfiles = [Path(f).resolve() for f in configfiles]
+    try:
+        with SnakemakeApi(OutputSettings(quiet={"all"})) as api:
+            wapi = api.workflow(resource_settings=ResourceSettings(), config_settings=ConfigSettings(configfiles=configfiles),
+                                snakefile=ROOT / "Snakefile", workdir=workdir)
+            workflow = wapi._workflow
+            workflow.dag_settings = DAGSettings(rerun_triggers=[])
+            workflow.global_resources = {}
+            rule = workflow.get_rule(rulename)
+            dag = sm.dag.DAG(workflow, rules=[rule])
+            job = sm.jobs.Job(rule, dag, wildcards)
+            for io in (job.input, job.output, job.log):
+                for i, p in enumerate(io):
+                    io[i] = os.path.abspath(p)
+            snakemake = Snakemake(job.input, job.output, job.params, job.wildcards, job.threads, job.resources,
+                                  job.log, workflow.config, rule.name, None)
+    finally:
+        os.chdir(cwd)
+    for p in [*snakemake.output, *snakemake.log]:
+        Path(p).parent.mkdir(parents=True, exist_ok=True)
+    return snakemake
+
+
+def standalone(rulename: str):
+    """``mock_snakemake`` from the command line: ``[--rule NAME] [--configfile F ...] [name=value ...]``
+    (``--rule`` picks another rule that shares the script, e.g. pack_tire_bed)."""
+    args, configfiles, wildcards = sys.argv[1:], [], {}
+    while args:
+        a = args.pop(0)
+        if a == "--rule":
+            rulename = args.pop(0)
+        elif a == "--configfile":
+            configfiles.append(args.pop(0))
+        elif "=" in a:
+            k, v = a.split("=", 1)
+            wildcards[k] = v
+        else:
+            raise SystemExit(f"usage: {sys.argv[0]} [--rule NAME] [--configfile FILE] [wildcard=value ...]; got {a!r}")
+    return mock_snakemake(rulename, configfiles, **wildcards)

@@ -1,0 +1,42 @@
+"""Rules collect_plate_runs / collect_tire_runs: every run's summary.json in one table (one row per
+run, with its directory and its bed's bulk density); for the tire also the per-cell statistics."""
+
+from pathlib import Path
+
+from _helpers import logged, read_json, write_csv, write_parquet
+
+RULE = "collect_plate_runs"
+
+
+def main(snakemake):
+    with logged(snakemake) as log:
+        from tiresnow.analysis import study
+
+        summaries = []
+        for path in snakemake.input.summaries:
+            s = read_json(path)
+            s["run_dir"] = str(Path(path).parent)
+            summaries.append(s)
+        beds = [read_json(p) for p in snakemake.input.beds]
+        if snakemake.params.kind == "plate":
+            table = study.plate_table(summaries)
+            density = {("deep" if b["deep"] else "standard"): b["bulk_density_kg_m3"] for b in beds}
+            table["bed_bulk_density_kg_m3"] = table["bed"].map(density)
+            write_csv(snakemake.output.table, table)
+            log.info("%d plate runs, %d at equilibrium", len(table), int(table["equilibrium"].sum()))
+            return
+        table = study.tire_table(summaries)
+        density = {int(b["repeat"]): b["bulk_density_kg_m3"] for b in beds}
+        table["bed_bulk_density_kg_m3"] = table["repeat"].map(density)
+        write_csv(snakemake.output.table, table)
+        write_parquet(snakemake.output.parquet, table)
+        cells = study.steady_cells(table, confidence=snakemake.params.confidence)
+        write_csv(snakemake.output.cells, cells)
+        log.info("%d tire runs, %d steady, %d cells", len(table), int(table["steady"].sum()), len(cells))
+
+
+if "snakemake" not in globals():
+    from _helpers import standalone
+
+    snakemake = standalone(RULE)
+main(snakemake)

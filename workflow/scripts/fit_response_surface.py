@@ -1,0 +1,42 @@
+"""Rule fit_response_surface: the power-law and quadratic response surfaces of steady sinkage
+(JSON + the statsmodels summaries as text)."""
+
+import pandas as pd
+
+from _helpers import logged, write_json, write_text
+
+RULE = "fit_response_surface"
+
+
+def main(snakemake):
+    with logged(snakemake) as log:
+        from tiresnow.analysis import study
+
+        runs = pd.read_csv(snakemake.input.table)
+        surf = study.fit_surfaces(runs, confidence=snakemake.params.confidence)
+        p, q = surf["power_law"], surf["quadratic"]
+        write_json(snakemake.output.fit, {
+            "n_obs": surf["n_obs"], "power_law": p.to_dict(),
+            "quadratic": None if q is None else q.to_dict(), "quadratic_skipped": surf["quadratic_skipped"],
+        })
+        lines = ["Power law h = a Fz^b (1 - c s)   [h in m, Fz in N]  (scipy curve_fit, t intervals)", "",
+                 f"{'param':<6}{'estimate':>14}{'std err':>12}{'ci low':>14}{'ci high':>14}{'p':>12}"]
+        for k in ("a", "b", "c"):
+            lo, hi = p.ci[k]
+            lines.append(f"{k:<6}{getattr(p, k):>14.6g}{p.stderr[k]:>12.4g}{lo:>14.6g}{hi:>14.6g}{p.p_values[k]:>12.3g}")
+        lines += [f"R^2 = {p.r_squared:.4f}, adjusted {p.adj_r_squared:.4f}, RMSE = {p.rmse * 1e3:.3f} mm, "
+                  f"n = {p.n_obs}", f"paper: {study.PAPER['power_law']} (units of h not stated)", "",
+                  "Quadratic response surface (statsmodels OLS)", ""]
+        if q is None:
+            lines.append(f"skipped: {surf['quadratic_skipped']}")
+        else:
+            lines += [q.summary, "", "Type-II ANOVA", q.anova.to_string()]
+        write_text(snakemake.output.text, "\n".join(lines) + "\n")
+        log.info("power law a = %.4g, b = %.4f, c = %.4f, R^2 = %.4f", p.a, p.b, p.c, p.r_squared)
+
+
+if "snakemake" not in globals():
+    from _helpers import standalone
+
+    snakemake = standalone(RULE)
+main(snakemake)

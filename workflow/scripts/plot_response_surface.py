@@ -1,0 +1,24 @@
+"""Rule plot_response_surface: steady sinkage vs load per slip with the power-law fit; parity."""
+
+import pandas as pd
+
+from _helpers import logged, save_figure
+
+RULE = "plot_response_surface"
+
+
+def main(snakemake):
+    with logged(snakemake):
+        from tiresnow.analysis import figures, study
+
+        runs = pd.read_csv(snakemake.input.table)
+        surf = study.fit_surfaces(runs, confidence=snakemake.params.confidence)
+        fig = figures.response_surface(runs, surf["power_law"], study.PAPER["median_sinkage_mm"])
+        save_figure(fig, snakemake.output.figure, snakemake.params.dpi)
+
+
+if "snakemake" not in globals():
+    from _helpers import standalone
+
+    snakemake = standalone(RULE)
+main(snakemake)

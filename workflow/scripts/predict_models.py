@@ -1,0 +1,41 @@
+"""Rule predict_models: each terramechanics model per cell at the fitted snow, errors against the
+DEM means and against the theoretical model, their summaries, and the epsilon / lambda used."""
+
+import pandas as pd
+
+from _helpers import logged, read_json, write_csv, write_json
+
+RULE = "predict_models"
+
+
+def main(snakemake):
+    with logged(snakemake) as log:
+        from tiresnow.analysis import study
+
+        cells = pd.read_csv(snakemake.input.cells)
+        soil = study.bekker_params(read_json(snakemake.input.bekker))
+        m, tire = snakemake.params.models, snakemake.params.tire
+        res = study.compare_models(cells, soil, radius=tire["radius_m"], width=tire["width_m"],
+                                   epsilon=m["epsilon"], rebound_ratio=m["rebound_ratio_source"])
+        write_csv(snakemake.output.predictions, res["predictions"])
+        write_csv(snakemake.output.errors_dem, res["errors_vs_dem"])
+        theory = res["errors_vs_theoretical"]
+        write_csv(snakemake.output.errors_theory, theory if theory is not None else pd.DataFrame(columns=["model"]))
+        parts = [res["summary_vs_dem"].assign(reference="dem")]
+        if res["summary_vs_theoretical"] is not None:
+            parts.append(res["summary_vs_theoretical"].assign(reference="theoretical"))
+        write_csv(snakemake.output.summary, pd.concat(parts, ignore_index=True))
+        meta = {k: res[k] for k in ("epsilon", "epsilon_source", "rebound_ratio_source", "radius_m", "width_m",
+                                    "skipped", "warnings")}
+        meta["tire"] = tire
+        write_json(snakemake.output.meta, meta)
+        log.info("epsilon = %.4f (%s); skipped: %s", res["epsilon"], res["epsilon_source"], res["skipped"] or "none")
+        for w in res["warnings"]:
+            log.warning(w)
+
+
+if "snakemake" not in globals():
+    from _helpers import standalone
+
+    snakemake = standalone(RULE)
+main(snakemake)

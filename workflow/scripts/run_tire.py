@@ -1,0 +1,33 @@
+"""Rule tire_run: one tire DEM run at (load, slip) on the bed of one repeat. The rig writes
+timeseries.csv, summary.json and recording.rrd into the run directory, each atomically."""
+
+from pathlib import Path
+
+from _helpers import logged, rig_cfg, set_threads
+
+RULE = "tire_run"
+
+
+def main(snakemake):
+    with logged(snakemake) as log:
+        from tiresnow.dem.packing import load_bed
+        from tiresnow.rigs import run_tire_test
+
+        cfg = rig_cfg(snakemake)
+        set_threads(snakemake.threads)
+        p = snakemake.params
+        bed = load_bed(snakemake.input.bed)
+        out_dir = Path(snakemake.output.summary).parent
+        s = run_tire_test(cfg, bed, p.load_N, p.slip, p.repeat, out_dir, progress=True)
+        log.info("tire Fz = %g N, s = %g, repeat %d: sinkage %.2f mm, mu_eq %.3f, steady %s, %.0f s wall",
+                 p.load_N, p.slip, p.repeat, 1e3 * s["sinkage_m"], s["mu_eq"], s["steady"], s["wall_time_s"])
+        missing = [f for f in snakemake.output if not Path(f).is_file()]
+        if missing:
+            raise RuntimeError(f"the tire rig did not write {missing}")
+
+
+if "snakemake" not in globals():
+    from _helpers import standalone
+
+    snakemake = standalone(RULE)
+main(snakemake)

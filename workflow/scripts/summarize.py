@@ -1,0 +1,35 @@
+"""Rule summarize: results/{run}/summary.md with the paper's reported numbers beside ours."""
+
+import pandas as pd
+
+from _helpers import logged, read_json, write_text
+
+RULE = "summarize"
+
+
+def main(snakemake):
+    with logged(snakemake):
+        from tiresnow.analysis import error_summary, study
+
+        i, p = snakemake.input, snakemake.params
+        runs = pd.read_csv(i.table)
+        errors_dem = pd.read_csv(i.errors_dem)
+        errors_theory = pd.read_csv(i.errors_theory)
+        models = read_json(i.models)
+        models.update(
+            predictions=pd.read_csv(i.predictions), errors_vs_dem=errors_dem, summary_vs_dem=error_summary(errors_dem),
+            errors_vs_theoretical=errors_theory if len(errors_theory) else None,
+        )
+        text = study.summary_markdown(
+            cfg=p.cfg, config_hash=p.config_hash, plates=pd.read_csv(i.plates), calibration=read_json(i.bekker),
+            runs=runs, cells=pd.read_csv(i.cells), models=models,
+            surfaces=study.fit_surfaces(runs, confidence=p.confidence),
+        )
+        write_text(snakemake.output.summary, text)
+
+
+if "snakemake" not in globals():
+    from _helpers import standalone
+
+    snakemake = standalone(RULE)
+main(snakemake)
