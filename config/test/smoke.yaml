@@ -22,11 +22,12 @@ tire_test:
   loads_N: [3000, 5000]           # the paper's extremes, so summary.md can put its medians beside ours
   slips: [0.05, 0.15]
   repeats: 2
-  bed_length_m: 0.8
+  bed_length_m: 1.0
   bed_width_m: 0.3
   bed_depth_m: 0.1
-  travel_m: 0.25                  # fits the 0.8 m bed (the rig starts the tire 0.19 m in and needs R at the end)
-  steady_window_s: 0.03           # the drive lasts 0.083 s; the default 0.1 s window could never fit
+  travel_m: 0.45                  # fits the 1.0 m bed (the rig starts the tire 0.6 R in and needs R at the end);
+                                  # 0.15 s of driving, so a steady window can be found
+  steady_window_s: 0.05           # the default 0.1 s window needs a longer drive
 
 recording:
   frame_interval_s: 0.02
