@@ -51,6 +51,8 @@ class RigidBody:
         velocity: velocity table for the prescribed DOFs (see module docstring).
         load: applied force/torque table on the free DOFs [N, N m].
         gravity: whether the body's own weight acts on its free translational DOFs.
+        damping: viscous damping c [N s/m] on the free translational DOFs, F_d = -c v (a load
+            frame's damper: it removes the rattling of a light body on grains, and vanishes at rest).
     """
 
     radius: float
@@ -65,6 +67,7 @@ class RigidBody:
     velocity: object = (0.0,) * 6
     load: object = (0.0,) * 6
     gravity: bool = False
+    damping: float = 0.0
     _tables: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self):
@@ -73,6 +76,8 @@ class RigidBody:
         if not (0 <= self.edge_radius <= min(self.radius, self.half_width)):
             raise ValueError("RigidBody.edge_radius must be in [0, min(radius, half_width)], "
                              f"got {self.edge_radius}")
+        if not self.damping >= 0:
+            raise ValueError(f"RigidBody.damping must be >= 0 N s/m, got {self.damping}")
         if not self.mass > 0 or np.any(np.asarray(self.inertia) <= 0):
             raise ValueError("RigidBody: mass and inertia must be > 0")
         if len(self.free) != 6:

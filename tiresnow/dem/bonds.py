@@ -24,9 +24,11 @@ The bond breaks, irreversibly, when (Potyondy & Cundall 2004, eq. 12)
     sigma = -|F_n|_signed / A + |M_b| rb / I  >=  tensile_strength     (tension positive)
     tau   = |F_s| / A + |M_t| rb / J          >=  shear_strength
 
-Storage (B bonds): ``bonds_ij`` (B, 2) int64; ``bonds_par`` (B, 7) = d0, rb, kn, ks,
-tensile_strength, shear_strength, damping; ``bonds_state`` (B, 9) = F_s, M_t, M_b on j;
-``bonds_broken`` (B,) uint8.
+Storage (B bonds): ``bonds_ij`` (B, 2) int64; ``bonds_par`` (B, 11) = d0, rb, kn, ks,
+tensile_strength, shear_strength, damping ratio, then the dashpot coefficients c_n, c_s
+[N s/m] and c_b, c_t [N m s] (``2 zeta sqrt(k m*)`` with the pair's reduced mass and moment of
+inertia, fixed at bonding); ``bonds_state`` (B, 9) = F_s, M_t, M_b on j; ``bonds_broken`` (B,)
+uint8.
 """
 
 from __future__ import annotations
@@ -40,7 +42,8 @@ from ._numba import FASTMATH, njit
 
 __all__ = ["BondModel", "find_bond_pairs", "make_bonds"]
 
-PAR_D0, PAR_RB, PAR_KN, PAR_KS, PAR_SIGMA, PAR_TAU, PAR_ZETA = range(7)
+PAR_D0, PAR_RB, PAR_KN, PAR_KS, PAR_SIGMA, PAR_TAU, PAR_ZETA, PAR_CN, PAR_CS, PAR_CB, PAR_CT = range(11)
+N_PAR = 11
 
 
 @dataclass(frozen=True)
@@ -93,11 +96,12 @@ def find_bond_pairs(positions, radii, gap_tolerance, start, nbr):
     return np.stack([rows[keep], cols[keep]], axis=1).astype(np.int64)
 
 
-def make_bonds(pairs, positions, radii, model: BondModel):
-    """Bond arrays (ij, par, state, broken) for ``pairs`` at the current ``positions``."""
+def make_bonds(pairs, positions, radii, inv_mass, inv_inertia, model: BondModel):
+    """Bond arrays (ij, par, state, broken) for ``pairs`` at the current ``positions``;
+    ``inv_mass``, ``inv_inertia`` (N,) of the spheres (0 for fixed ones) set the dashpots."""
     pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
     i, j = pairs[:, 0], pairs[:, 1]
-    par = np.zeros((len(pairs), 7))
+    par = np.zeros((len(pairs), N_PAR))
     par[:, PAR_D0] = np.linalg.norm(positions[j] - positions[i], axis=1)
     par[:, PAR_RB] = model.radius_ratio * np.minimum(radii[i], radii[j])
     par[:, PAR_KN] = model.young_modulus / (radii[i] + radii[j])
@@ -105,32 +109,53 @@ def make_bonds(pairs, positions, radii, model: BondModel):
     par[:, PAR_SIGMA] = model.tensile_strength
     par[:, PAR_TAU] = model.shear_strength
     par[:, PAR_ZETA] = model.damping
+    rb = par[:, PAR_RB]
+    area, inertia = np.pi * rb**2, np.pi * rb**4 / 4
+    with np.errstate(divide="ignore"):
+        m_eff = 1.0 / (inv_mass[i] + inv_mass[j])
+        i_eff = 1.0 / (inv_inertia[i] + inv_inertia[j])
+    m_eff[~np.isfinite(m_eff)] = 0.0  # both fixed: the bond never acts
+    i_eff[~np.isfinite(i_eff)] = 0.0
+    z2 = 2.0 * model.damping
+    par[:, PAR_CN] = z2 * np.sqrt(par[:, PAR_KN] * area * m_eff)
+    par[:, PAR_CS] = z2 * np.sqrt(par[:, PAR_KS] * area * m_eff)
+    par[:, PAR_CB] = z2 * np.sqrt(par[:, PAR_KN] * inertia * i_eff)
+    par[:, PAR_CT] = z2 * np.sqrt(par[:, PAR_KS] * 2 * inertia * i_eff)
     return pairs, par, np.zeros((len(pairs), 9)), np.zeros(len(pairs), dtype=np.uint8)
 
 
 def bond_critical_timestep(bonds_ij, bonds_par, masses, radii):
-    """Smallest 1/omega [s] over the bonds' axial and bending oscillators (0 bonds: inf).
+    """1/omega_max [s] of the stiffest sphere on its bonds (0 bonds: inf).
 
-    omega_n^2 = kn A / m*,  omega_b^2 = kn I / I*  with m*, I* the pair's reduced mass and
-    moment of inertia (solid spheres, I = 2/5 m r^2). Velocity Verlet is stable for
-    omega dt < 2; tiresnow's limit is dt <= 1/omega_max (a factor 2 of margin).
+    Each sphere i is an oscillator on all of its bonds at once (the grains of a sintered bed carry
+    up to ~8), translating and rotating:
+
+        omega_t^2 = sum_b kn_b A_b / m_i
+        omega_r^2 = sum_b (kn_b I_b + ks_b A_b r_i^2) / I_i,   I_i = 2/5 m_i r_i^2
+
+    (the shear spring acts at the lever r_i and dominates the rotation). Velocity Verlet is stable
+    for omega dt < 2; tiresnow's limit is dt <= 1/omega_max (a factor 2 of margin). A per-bond
+    estimate is not enough: it let a bonded bed at dt = 0.2 T_R vibrate ("boil") and creep under a
+    plate, which a smaller dt removed (measured, see docs/performance.md).
     """
     if len(bonds_ij) == 0:
         return math.inf
-    i, j = bonds_ij[:, 0], bonds_ij[:, 1]
+    n = len(masses)
     rb = bonds_par[:, PAR_RB]
-    kn = bonds_par[:, PAR_KN]
-    area = math.pi * rb**2
-    inertia = math.pi * rb**4 / 4
-    m_eff = masses[i] * masses[j] / (masses[i] + masses[j])
-    ii, ij = 0.4 * masses[i] * radii[i] ** 2, 0.4 * masses[j] * radii[j] ** 2
-    i_eff = ii * ij / (ii + ij)
-    omega = np.sqrt(np.maximum(kn * area / m_eff, kn * inertia / i_eff))
-    return float(1.0 / omega.max())
+    kn, ks = bonds_par[:, PAR_KN], bonds_par[:, PAR_KS]
+    area, inertia = math.pi * rb**2, math.pi * rb**4 / 4
+    k_t = np.zeros(n)
+    k_r = np.zeros(n)
+    for side in (0, 1):
+        idx = bonds_ij[:, side]
+        np.add.at(k_t, idx, kn * area)
+        np.add.at(k_r, idx, kn * inertia + ks * area * radii[idx] ** 2)
+    omega2 = np.maximum(k_t / masses, k_r / (0.4 * masses * radii**2))
+    return float(1.0 / math.sqrt(omega2.max()))
 
 
 @njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
-def bond_force(k, pos, vel, omega, radius, inv_mass, inv_inertia, bonds_ij, bonds_par, bonds_state,
+def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_state,
                bonds_broken, dt, fb, tb):
     """Add bond ``k``'s loads to the force/torque buffers ``fb, tb``; return 1 if it broke."""
     i = bonds_ij[k, 0]
@@ -150,14 +175,10 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, inv_inertia, bonds_ij, bond
     rb = bonds_par[k, 1]
     kn = bonds_par[k, 2]
     ks = bonds_par[k, 3]
-    zeta = bonds_par[k, 6]
     area = math.pi * rb * rb
     inertia = 0.25 * math.pi * rb * rb * rb * rb
     polar = 2.0 * inertia
-    inv_i = inv_mass[i]
-    inv_j = inv_mass[j]
-    inv_sum = inv_i + inv_j
-    if inv_sum == 0.0:
+    if inv_mass[i] + inv_mass[j] == 0.0:
         return 0
     # relative velocity of j's surface w.r.t. i's at the bond centre
     vix = vel[i, 0] + omega[i, 1] * li * nz - omega[i, 2] * li * ny
@@ -235,12 +256,10 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, inv_inertia, bonds_ij, bond
     st[7] = by
     st[8] = bz
     # dashpots (critical-damping ratio zeta on the axial, shear, twist and bending oscillators)
-    m_eff = 1.0 / inv_sum
-    i_eff = 1.0 / (inv_inertia[i] + inv_inertia[j])
-    cn = 2.0 * zeta * math.sqrt(kn * area * m_eff)
-    cs = 2.0 * zeta * math.sqrt(ks * area * m_eff)
-    cb = 2.0 * zeta * math.sqrt(kn * inertia * i_eff)
-    ct = 2.0 * zeta * math.sqrt(ks * polar * i_eff)
+    cn = bonds_par[k, 7]
+    cs = bonds_par[k, 8]
+    cb = bonds_par[k, 9]
+    ct = bonds_par[k, 10]
     fnt = fn - cn * vn
     fjx = fnt * nx + sx - cs * vtx
     fjy = fnt * ny + sy - cs * vty

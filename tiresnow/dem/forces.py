@@ -225,7 +225,7 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
         for k in range(k0, k1):
             if bonds_broken[k]:
                 continue
-            broken_now += bond_force(k, pos, vel, omega, radius, inv_mass, inv_inertia, bonds_ij, bonds_par,
+            broken_now += bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par,
                                      bonds_state, bonds_broken, dt, fb, tb)
     return broken_now
 

@@ -51,14 +51,14 @@ def _table(times, values, count, t, c):
 
 @njit(fastmath=FASTMATH, cache=True, error_model="numpy")
 def _bodies_half_kick(t, half_dt, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
-                      b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, offset):
+                      b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, offset):
     """Half-kick of the free DOFs; body b's contact loads are row ``offset + b`` of ``wall_out``."""
     for b in range(b_vel.shape[0]):
         for c in range(6):
             if b_free[b, c]:
                 load = _table(ld_t[b], ld_v[b], ld_n[b], t, c)
                 if c < 3:
-                    f = wall_out[offset + b, c] + load
+                    f = wall_out[offset + b, c] + load - b_damping[b] * b_vel[b, c]
                     acc = f * b_inv_mass[b]
                     if b_gravity[b]:
                         acc += gravity[c]
@@ -189,7 +189,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
             start, nbr, hist, rhist, wstart, wid, whist, wrhist,
             p_point, p_normal, p_mat,
             b_pos, b_rot, b_axis, b_vel, b_omega, b_geom, b_mat, b_inv_mass, b_inv_inertia, b_free,
-            b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, b_pos_build, b_axis_build,
+            b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, b_pos_build, b_axis_build,
             bonds_ij, bonds_par, bonds_state, bonds_broken,
             e_eff, g_eff, beta, mu, mu_r, coh,
             f_buf, t_buf, wall_buf, wall_out, ext_force,
@@ -207,7 +207,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
     t = t0
     for step in range(nsteps):
         _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
-                          b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
+                          b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
         _bodies_prescribe(t + half, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)
         _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, pos_build, disp2)
         _bodies_drift(dt, b_pos, b_rot, b_vel, b_omega, b_axis)
@@ -235,7 +235,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
         for chunk in range(wall_buf.shape[0]):
             wall_out += wall_buf[chunk]
         _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
-                          b_gravity, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
+                          b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
         _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)
         counters[C_STEPS] += 1
         if nbad > 0:

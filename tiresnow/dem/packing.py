@@ -52,9 +52,15 @@ class Bed:
 
     @property
     def surface_height(self):
-        """Mean height of the top layer's sphere tops [m] (the undisturbed snow surface)."""
+        """The undisturbed snow surface [m]: the mean over square columns two grain diameters
+        wide of the highest grain top in each (the level a flat body resting on it meets)."""
         top = self.positions[:, 2] + self.radii
-        return float(np.mean(np.sort(top)[-max(1, int(0.02 * len(top))):]))
+        cell = 4.0 * float(np.mean(self.radii))
+        ij = np.floor(self.positions[:, :2] / cell).astype(np.int64)
+        key = ij[:, 0] * (int(ij[:, 1].max()) + 1) + ij[:, 1]
+        highest = np.full(int(key.max()) + 1, -np.inf)
+        np.maximum.at(highest, key, top)
+        return float(highest[np.isfinite(highest)].mean())
 
     def packing_fraction(self):
         """Solid fraction of the box 0..size x 0..surface_height [-] (sphere volumes / box volume)."""

@@ -30,7 +30,7 @@ import numpy as np
 
 from . import integrator as _int
 from .bodies import RigidBody, as_table
-from .bonds import BondModel, bond_critical_timestep, find_bond_pairs, make_bonds
+from .bonds import N_PAR, BondModel, bond_critical_timestep, find_bond_pairs, make_bonds
 from .contact import ROLLING_MODELS
 from .forces import allocate_buffers, compute_forces, reduce_buffers
 from .materials import Material, contact_table, rayleigh_timestep
@@ -63,9 +63,11 @@ class Simulation:
     Args:
         materials: list of :class:`Material`; spheres, planes and bodies refer to them by index.
         gravity: acceleration (3,) [m/s^2].
-        dt: time step [s]; ``None`` -> ``dt_fraction`` times the stable limit (see
-            :meth:`stable_timestep`). A dt above the stable limit is refused at the first run.
-        dt_fraction: fraction of the stable limit used when ``dt`` is None (default 0.2).
+        dt: time step [s]; ``None`` -> ``dt_fraction`` times the smallest Rayleigh step, or half
+            the bond limit 1/omega_b if that is smaller (omega_b dt = 0.5: ~13 steps per period
+            of the stiffest bond). A dt above the stable limit (:meth:`stable_timestep`) is
+            refused at the first run.
+        dt_fraction: fraction of the Rayleigh step used when ``dt`` is None (default 0.2).
         rolling_model: "cdt" (EDEM default), "epsd" (LIGGGHTS epsd2/epsd) or "none".
         rolling_damping: EPSD rolling dashpot ratio eta_r [-] in [0, 1] (0: epsd2).
         interactions: pair overrides ``{(i, j): {"friction": ..., ...}}`` (see ``contact_table``).
@@ -142,7 +144,7 @@ class Simulation:
 
         self.bond_model = None
         self.bonds_ij = np.zeros((0, 2), dtype=np.int64)
-        self.bonds_par = np.zeros((0, 7))
+        self.bonds_par = np.zeros((0, N_PAR))
         self.bonds_state = np.zeros((0, 9))
         self.bonds_broken = np.zeros(0, dtype=np.uint8)
 
@@ -228,7 +230,7 @@ class Simulation:
             self._ensure_lists()
             start, nbr = self._lists[0], self._lists[1]
             pairs = find_bond_pairs(self.positions, self.radii, model.gap_tolerance, start, nbr)
-        ij, par, state, broken = make_bonds(pairs, self.positions, self.radii, model)
+        ij, par, state, broken = make_bonds(pairs, self.positions, self.radii, *self._inv(), model)
         self.bond_model = model
         self.bonds_ij = np.concatenate([self.bonds_ij, ij])
         self.bonds_par = np.concatenate([self.bonds_par, par])
@@ -280,7 +282,9 @@ class Simulation:
     def dt(self):
         """Time step [s] (resolved at the first run when not given)."""
         if self._dt is None:
-            self._dt = self._dt_user if self._dt_user is not None else self.dt_fraction * self.stable_timestep()
+            bond = bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii)
+            self._dt = (self._dt_user if self._dt_user is not None
+                        else min(self.dt_fraction * self.rayleigh_timestep(), 0.5 * bond))
             self._check_dt(self._dt)
         return self._dt
 
@@ -304,6 +308,7 @@ class Simulation:
             "vel": np.zeros((nb, 3)), "omega": np.zeros((nb, 3)), "geom": np.zeros((nb, 3)),
             "mat": np.zeros(nb, dtype=np.int64), "inv_mass": np.zeros(nb), "inv_inertia": np.zeros((nb, 3)),
             "free": np.zeros((nb, 6), dtype=np.bool_), "gravity": np.zeros(nb, dtype=np.bool_),
+            "damping": np.zeros(nb),
             "vt_t": np.zeros((nb, kv)), "vt_v": np.zeros((nb, kv, 6)), "vt_n": np.ones(nb, dtype=np.int64),
             "ld_t": np.zeros((nb, kl)), "ld_v": np.zeros((nb, kl, 6)), "ld_n": np.ones(nb, dtype=np.int64),
         }
@@ -324,6 +329,7 @@ class Simulation:
             a["inv_inertia"][k] = 1.0 / np.asarray(body.inertia, float)
             a["free"][k] = body.free
             a["gravity"][k] = body.gravity
+            a["damping"][k] = body.damping
             for name, (tt, vv) in (("vt", body._tables["velocity"]), ("ld", body._tables["load"])):
                 a[f"{name}_t"][k, : len(tt)] = tt
                 a[f"{name}_v"][k, : len(tt)] = vv
@@ -475,7 +481,7 @@ class Simulation:
             self.radii, inv_mass, inv_inertia, self.materials_index, self._pos_build, disp2, bad,
             *self._lists, self._p_point, self._p_normal, self._p_mat,
             b["pos"], b["rot"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"], b["inv_mass"],
-            b["inv_inertia"], b["free"], b["gravity"], b["vt_t"], b["vt_v"], b["vt_n"],
+            b["inv_inertia"], b["free"], b["gravity"], b["damping"], b["vt_t"], b["vt_v"], b["vt_n"],
             b["ld_t"], b["ld_v"], b["ld_n"], b["pos_build"], b["axis_build"],
             self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
             *self._table_args(), f_buf, t_buf, w_buf, self.wall_loads, self.external_forces,

@@ -3,14 +3,17 @@
 Set-up (paper §2.3.1, REFERENCE.md §1): a solid steel disk of radius a and thickness t is placed
 just above the undisturbed surface (the mean height of the bed's top grains) and loaded by a dead
 load ramped linearly from 0 to F over ``load_ramp_s``; its vertical DOF is free, all others are
-held. The simulated bed is one quarter of the paper's footprint: the disk's axis stands on the
+held, and a load-frame damper ``damping_N_s_m`` (force -c v) keeps the light disk from rattling
+on the grains (it vanishes at rest, so the equilibrium is unchanged). The simulated bed is one quarter of the paper's footprint: the disk's axis stands on the
 corner where two frictionless mirror walls meet, so the quarter disk carries F/4 and every
 force is reported for the whole disk (x4).
 
 Measured every output interval: depth of the disk's face below the undisturbed surface z, the
-contact force (whole disk), the disk's velocity. Equilibrium: after the ramp, |v| below
-``equilibrium_speed_m_s`` and |F_contact - F| / F below ``equilibrium_force_tolerance`` without
-interruption for ``equilibrium_hold_s``; the sinkage is then the mean depth over that hold. A run
+contact force (whole disk), the disk's velocity. Equilibrium: after the ramp, over the last
+``equilibrium_hold_s`` the disk's net sinking rate (depth change / hold time) stays below
+``equilibrium_speed_m_s`` and the mean contact force is within ``equilibrium_force_tolerance``
+of the load (means, because the disk rattles on individual grains); the sinkage is then the mean
+depth over that hold. A run
 that reaches ``max_time_s`` first reports ``equilibrium: false`` (and its last depth), never a
 result passed off as equilibrium.
 """
@@ -69,7 +72,7 @@ def build_plate_simulation(cfg, bed, radius_m, load_N):
     mass = p["plate_mass_kg"] / QUARTER
     plate = sim.add_body(dem.disk(radius_m, thick, position=(0.0, 0.0, z0), material=STEEL, mass=mass,
                                   inertia=(1.0, 1.0, 1.0), free=(False, False, True, False, False, False),
-                                  load=ramp))
+                                  load=ramp, damping=p.get("damping_N_s_m", 3000.0) / QUARTER))
     return sim, plate
 
 
@@ -84,7 +87,6 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True):
     sim, plate = build_plate_simulation(cfg, bed, radius_m, load_N)
     surface = bed.surface_height
     half_t = 0.5 * p["plate_thickness_m"]
-    view = sim.body(plate)
 
     def depth(s):
         return surface - (s.body(plate).position[2] - half_t)
@@ -111,10 +113,10 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True):
         cols = probe.columns()
         if sim.time < p["load_ramp_s"] or len(cols["time_s"]) < hold:
             continue
-        v = cols["velocity_m_s"][-hold:]
+        z = cols["depth_m"][-hold:]
         f = cols["contact_force_N"][-hold:]
-        if (np.abs(v).max() < p["equilibrium_speed_m_s"]
-                and np.abs(f - load_N).max() / load_N < p["equilibrium_force_tolerance"]):
+        rate = abs(z[-1] - z[0]) / (cols["time_s"][-1] - cols["time_s"][-hold])
+        if rate < p["equilibrium_speed_m_s"] and abs(f.mean() - load_N) / load_N < p["equilibrium_force_tolerance"]:
             equilibrium = True
             break
     cols = probe.columns()
@@ -128,7 +130,8 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True):
         "n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
         "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
         "bonds_total": int(len(sim.bonds_broken)), "seed": int(bed.seed),
-        "plate_speed_m_s": float(view.velocity[2]),
+        "sinking_rate_m_s": float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
+                                  max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12)),
     }
     io.write_csv(out_dir / "timeseries.csv", cols)
     if recorder is not None:

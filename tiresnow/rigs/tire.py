@@ -100,7 +100,7 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False):
     tire = sim.add_body(dem.wheel(r, b, shoulder_radius=cfg["tire_test"]["shoulder_radius_m"],
                                   position=(start_x(cfg), 0.0, z0), material=RUBBER, mass=m,
                                   inertia=(inertia,) * 3, free=(False, False, True, False, False, False),
-                                  load=load, velocity=vel))
+                                  load=load, velocity=vel, damping=t.get("damping_N_s_m", 3000.0) / HALF))
     return sim, tire
 
 
