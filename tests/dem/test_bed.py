@@ -59,7 +59,7 @@ def test_disk_under_dead_load_comes_to_rest_with_contact_force_balancing_it(bed)
     sim = _static(bed)
     surface = bed.surface_height
     load = 20.0
-    plate = sim.add_body(dem.disk(0.025, 0.01, position=(0.04, 0.04, surface + 0.0051), mass=0.2,
+    plate = sim.add_body(dem.disk(0.025, 0.01, position=(0.04, 0.04, surface + 0.0051), mass=0.2, damping=50.0,
                                   free=(False, False, True, False, False, False),
                                   load=((0.0, 0.05, 1.0), np.outer([0.0, 1.0, 1.0], [0, 0, -load, 0, 0, 0]))))
     sim.run(0.4)
