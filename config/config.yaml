@@ -16,11 +16,11 @@ snow:                             # the DEM snow (grains + sintered bonds)
   cohesion_energy_density_J_m3: 2.0e+4   # SJKR cohesion, active while the bed forms
   bonds:                          # parallel (sintered) bonds glued when the bed is made
     enabled: true
-    young_modulus_Pa: 5.0e+6
+    young_modulus_Pa: 1.5e+6
     stiffness_ratio: 2.5
     radius_ratio: 0.5
-    tensile_strength_Pa: 1.0e+5
-    shear_strength_Pa: 1.0e+5
+    tensile_strength_Pa: 5.0e+5
+    shear_strength_Pa: 5.0e+5
     damping: 0.2
     gap_tolerance: 0.05
 
@@ -43,6 +43,7 @@ plate_test:                       # Bekker flat-plate test (paper §2.3.1)
   bed_depth_m: 0.2
   plate_thickness_m: 0.02
   plate_mass_kg: 10.0
+  damping_N_s_m: 3000.0            # load-frame damper on the plate (force -c v; zero at rest)
   load_ramp_s: 0.15
   max_time_s: 1.0
   equilibrium_speed_m_s: 0.002    # plate speed below this ...
@@ -62,13 +63,14 @@ tire_test:                        # tire driven over the snow bed (paper §2.3.2
   bed_width_m: 0.4
   bed_depth_m: 0.12
   tire_mass_kg: 20.0
+  damping_N_s_m: 3000.0            # vertical damper on the tire (force -c v_z)
   drop_time_s: 0.15               # settle under the dead load before driving
   travel_m: 1.2                   # distance driven (steady window detected inside it)
   steady_window_s: 0.1
   seed: 100
 
 dem:
-  dt_fraction: 0.2                # of the Rayleigh step of the smallest grain
+  dt_fraction: 0.12               # of the Rayleigh step of the smallest grain (0.2 let the bonded bed boil, measured)
   skin_fraction: 0.2              # Verlet skin as a fraction of the mean radius
   output_interval_s: 0.002        # time-series sampling
   threads: 1                      # per DEM job (Snakemake runs jobs in parallel)

@@ -104,7 +104,7 @@ properties:
             type: number
             minimum: 1.0e+3
             maximum: 1.0e+10
-            default: 5.0e+6
+            default: 1.5e+6
           stiffness_ratio:
             description: "Bond normal-to-shear stiffness ratio [-]."
             type: number
@@ -122,13 +122,13 @@ properties:
             type: number
             minimum: 0.0
             maximum: 1.0e+9
-            default: 1.0e+5
+            default: 5.0e+5
           shear_strength_Pa:
             description: "Bond shear strength [Pa]; a bond breaks above it."
             type: number
             minimum: 0.0
             maximum: 1.0e+9
-            default: 1.0e+5
+            default: 5.0e+5
           damping:
             description: "Bond damping ratio [-]."
             type: number
@@ -243,6 +243,12 @@ properties:
         exclusiveMinimum: 0.0
         maximum: 1000.0
         default: 10.0
+      damping_N_s_m:
+        description: "Viscous damper on the plate's vertical DOF, force -c v [N s/m] (removes rattling on grains; zero at rest)."
+        type: number
+        minimum: 0.0
+        maximum: 1.0e+6
+        default: 3000.0
       load_ramp_s:
         description: "Time over which the dead load ramps from 0 to its value [s]."
         type: number
@@ -350,6 +356,12 @@ properties:
         exclusiveMinimum: 0.0
         maximum: 1000.0
         default: 20.0
+      damping_N_s_m:
+        description: "Viscous damper on the tire's vertical DOF, force -c v [N s/m] (removes rattling on grains; zero at rest)."
+        type: number
+        minimum: 0.0
+        maximum: 1.0e+6
+        default: 3000.0
       drop_time_s:
         description: "Settling time under the dead load before driving [s]."
         type: number
@@ -382,11 +394,11 @@ properties:
     default: {}
     properties:
       dt_fraction:
-        description: "Time step as a fraction of the Rayleigh step of the smallest grain [-]."
+        description: "Time step as a fraction of the Rayleigh step of the smallest grain [-] (capped at half the bond limit)."
         type: number
         exclusiveMinimum: 0.0
         maximum: 1.0
-        default: 0.2
+        default: 0.12
       skin_fraction:
         description: "Verlet skin as a fraction of the mean radius [-]."
         type: number

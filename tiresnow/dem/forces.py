@@ -23,7 +23,7 @@ WALL_FIELDS = 12
 
 
 @njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
-def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
+def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, material,
                    start, nbr, hist, rhist,
                    wstart, wid, whist, wrhist,
                    p_point, p_normal, p_mat,
@@ -35,7 +35,8 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
 
     ``f_buf`` and ``t_buf`` must be zero on entry (the reductions leave them so).
 
-    Shapes: ``pos, vel, omega`` (N, 3); ``radius, inv_mass`` (N,); ``material`` (N,) int;
+    Shapes: ``pos, vel, omega`` (N, 3); ``radius, mass, inv_mass`` (N,) (inv_mass 0: fixed);
+    ``material`` (N,) int;
     ``start`` (N+1,) CSR offsets of the half neighbour list ``nbr`` (j > i) with histories
     ``hist, rhist`` (K, 3); ``wstart, wid, whist, wrhist`` the same for wall contacts (wall id
     < P: plane, else body id + P); ``b_geom`` (B, 3) = radius, half-width, edge radius;
@@ -127,10 +128,11 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
                 tb[j, 1] += lj * cy - mry
                 tb[j, 2] += lj * cz - mrz
             # ---------------- sphere-wall and sphere-body ----------------
-            if ii == 0.0:
-                continue
+            # (a fixed sphere still meets bodies: a rigid floor of grains; never planes)
             for k in range(wstart[i], wstart[i + 1]):
                 w = wid[k]
+                if ii == 0.0 and w < n_planes:
+                    continue
                 wvx = 0.0
                 wvy = 0.0
                 wvz = 0.0
@@ -192,11 +194,11 @@ def compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
                 kc = coh[mi, mw]
                 area = wall_overlap_area(ri, delta) if kc > 0.0 else 0.0
                 (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
-                    nx, ny, nz, delta, ri, 1.0 / ii,
+                    nx, ny, nz, delta, ri, mass[i],
                     e_eff[mi, mw], g_eff[mi, mw], beta[mi, mw], mu[mi, mw], mu_r[mi, mw], kc, area,
                     wvx - vix, wvy - viy, wvz - viz,
                     omega[i, 0] - wwx, omega[i, 1] - wwy, omega[i, 2] - wwz,
-                    dt, whist, wrhist, k, rolling_model, 1.0 / inv_inertia[i], eta_r)
+                    dt, whist, wrhist, k, rolling_model, 0.4 * mass[i] * ri * ri, eta_r)
                 fx = fnx + ftx
                 fy = fny + fty
                 fz = fnz + ftz

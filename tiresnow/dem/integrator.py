@@ -185,7 +185,7 @@ def _body_displacement(b_pos, b_axis, b_pos_build, b_axis_build, b_geom):
 
 @njit(cache=True)
 def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model, eta_r,
-            pos, vel, omega, force, torque, radius, inv_mass, inv_inertia, material, pos_build, disp2, bad,
+            pos, vel, omega, force, torque, radius, mass, inv_mass, inv_inertia, material, pos_build, disp2, bad,
             start, nbr, hist, rhist, wstart, wid, whist, wrhist,
             p_point, p_normal, p_mat,
             b_pos, b_rot, b_axis, b_vel, b_omega, b_geom, b_mat, b_inv_mass, b_inv_inertia, b_free,
@@ -222,7 +222,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
             b_pos_build[:] = b_pos
             b_axis_build[:] = b_axis
             counters[C_REBUILDS] += 1
-        counters[C_BROKEN] += compute_forces(pos, vel, omega, radius, inv_mass, inv_inertia, material,
+        counters[C_BROKEN] += compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, material,
                                              start, nbr, hist, rhist, wstart, wid, whist, wrhist,
                                              p_point, p_normal, p_mat,
                                              b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,

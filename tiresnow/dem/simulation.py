@@ -422,8 +422,8 @@ class Simulation:
         f_buf, t_buf, w_buf = self._buffers()
         inv_mass, inv_inertia = self._inv()
         self.bonds_broken_total += compute_forces(
-            self.positions, self.velocities, self.angular_velocities, self.radii, inv_mass, inv_inertia,
-            self.materials_index, *self._lists, self._p_point, self._p_normal, self._p_mat,
+            self.positions, self.velocities, self.angular_velocities, self.radii, self.masses, inv_mass,
+            inv_inertia, self.materials_index, *self._lists, self._p_point, self._p_normal, self._p_mat,
             b["pos"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"],
             self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
             *self._table_args(), ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.dt,
@@ -478,7 +478,7 @@ class Simulation:
             n, dt, self.time, self.gravity, damp, self.skin, self.body_skin, ROLLING_MODELS[self.rolling_model],
             self.rolling_damping,
             self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
-            self.radii, inv_mass, inv_inertia, self.materials_index, self._pos_build, disp2, bad,
+            self.radii, self.masses, inv_mass, inv_inertia, self.materials_index, self._pos_build, disp2, bad,
             *self._lists, self._p_point, self._p_normal, self._p_mat,
             b["pos"], b["rot"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"], b["inv_mass"],
             b["inv_inertia"], b["free"], b["gravity"], b["damping"], b["vt_t"], b["vt_v"], b["vt_n"],

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 from pathlib import Path
 
@@ -27,8 +28,13 @@ def write_json(path, data: dict):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = _tmp(path)
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True, default=_plain) + "\n")
+    tmp.write_text(json.dumps(_nan_to_none(data), indent=2, sort_keys=True, default=_plain, allow_nan=False) + "\n")
     os.replace(tmp, path)
+
+
+def _nan_to_none(data):
+    """Strict JSON: NaN/inf floats become null."""
+    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in data.items()}
 
 
 def _plain(x):

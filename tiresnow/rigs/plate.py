@@ -72,7 +72,7 @@ def build_plate_simulation(cfg, bed, radius_m, load_N):
     mass = p["plate_mass_kg"] / QUARTER
     plate = sim.add_body(dem.disk(radius_m, thick, position=(0.0, 0.0, z0), material=STEEL, mass=mass,
                                   inertia=(1.0, 1.0, 1.0), free=(False, False, True, False, False, False),
-                                  load=ramp, damping=p.get("damping_N_s_m", 3000.0) / QUARTER))
+                                  load=ramp, damping=p["damping_N_s_m"] / QUARTER))
     return sim, plate
 
 

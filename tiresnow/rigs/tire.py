@@ -78,7 +78,7 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False):
     mats, inter = materials(cfg)
     lx, ly = bed.size
     sim = dem.Simulation(mats, interactions=inter,
-                         domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, bed.height + 2.5 * r)),
+                         domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, bed.height + 5.0)),  # room for ejecta
                          **simulation_options(cfg))
     idx = bed.add_to(sim, material=SNOW, walls=False)
     if rigid_bed:
@@ -100,7 +100,7 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False):
     tire = sim.add_body(dem.wheel(r, b, shoulder_radius=cfg["tire_test"]["shoulder_radius_m"],
                                   position=(start_x(cfg), 0.0, z0), material=RUBBER, mass=m,
                                   inertia=(inertia,) * 3, free=(False, False, True, False, False, False),
-                                  load=load, velocity=vel, damping=t.get("damping_N_s_m", 3000.0) / HALF))
+                                  load=load, velocity=vel, damping=t["damping_N_s_m"] / HALF))
     return sim, tire
 
 

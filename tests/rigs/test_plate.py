@@ -1,0 +1,59 @@
+"""Plate-sinkage rig: physical sanity that would fail if the rig or the snow were wrong."""
+
+import json
+import math
+
+import pandas as pd
+import pytest
+
+from tiresnow.rigs import make_plate_bed, run_plate_test, summarize_rrd
+
+
+@pytest.fixture(scope="module")
+def bed(cfg):
+    return make_plate_bed(cfg)
+
+
+@pytest.fixture(scope="module")
+def runs(cfg, bed, tmp_path_factory):
+    out = {}
+    for radius, load in ((0.07, 500.0), (0.07, 1000.0), (0.1, 1000.0)):
+        d = tmp_path_factory.mktemp(f"plate_{radius}_{load}")
+        out[(radius, load)] = (run_plate_test(cfg, bed, radius, load, d, progress=False), d)
+    return out
+
+
+def test_every_plate_comes_to_rest_balancing_its_load(runs, cfg):
+    for (radius, load), (s, _) in runs.items():
+        assert s["equilibrium"], (radius, load)
+        assert s["contact_force_N"] == pytest.approx(load, rel=0.02)
+        assert abs(s["sinking_rate_m_s"]) < cfg["plate_test"]["equilibrium_speed_m_s"]
+        assert 0 < s["sinkage_m"] < 0.5 * s["bed_depth_m"]
+
+
+def test_sinkage_rises_with_load_and_falls_with_plate_size(runs):
+    z = {k: v[0]["sinkage_m"] for k, v in runs.items()}
+    assert z[(0.07, 1000.0)] > z[(0.07, 500.0)]
+    assert z[(0.1, 1000.0)] < z[(0.07, 1000.0)]
+
+
+def test_outputs_are_complete_and_consistent(runs):
+    s, d = runs[(0.07, 1000.0)]
+    assert json.loads((d / "summary.json").read_text()) == s
+    ts = pd.read_csv(d / "timeseries.csv")
+    assert list(ts.columns) == ["time_s", "depth_m", "contact_force_N", "velocity_m_s", "load_N"]
+    assert ts["time_s"].is_monotonic_increasing and ts["time_s"].iloc[-1] == pytest.approx(s["sim_time_s"], abs=0.01)
+    assert s["pressure_Pa"] == pytest.approx(1000.0 / (math.pi * 0.07**2))
+    assert not list(d.glob(".*tmp*"))  # no temporary left behind
+    rrd = summarize_rrd(d / "recording.rrd")
+    assert {"/particles", "/bodies/plate", "/plots/depth_m", "/plots/contact_force_N"} <= set(rrd["entities"])
+    assert rrd["frames"]["/particles"] >= 5 and rrd["frames"]["/plots/depth_m"] == len(ts)
+    assert rrd["size_bytes"] < 5e6
+
+
+def test_too_small_a_plate_is_refused_naming_the_floor(cfg, bed, tmp_path):
+    with pytest.raises(ValueError, match="fidelity floor is 10"):
+        run_plate_test(cfg, bed, 0.05, 1000.0, tmp_path)
+    with pytest.raises(ValueError, match="load_N must be > 0"):
+        run_plate_test(cfg, bed, 0.1, -1.0, tmp_path)
+    assert not any(tmp_path.iterdir())

@@ -1,0 +1,70 @@
+"""Tire rig: steady state, force balance, lambda range, and the rig on a rigid floor."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tiresnow.rigs import make_tire_bed, run_tire_test, summarize_rrd
+from tiresnow.rigs.snow import tire_geometry
+
+
+@pytest.fixture(scope="module")
+def bed(cfg):
+    return make_tire_bed(cfg, 0)
+
+
+@pytest.fixture(scope="module")
+def run(cfg, bed, tmp_path_factory):
+    d = tmp_path_factory.mktemp("tire")
+    return run_tire_test(cfg, bed, 3000.0, 0.1, 0, d, progress=False), d
+
+
+def test_steady_state_is_detected_and_carries_the_load(run):
+    s, _ = run
+    assert s["steady"]
+    assert s["vertical_force_N"] == pytest.approx(3000.0, rel=0.03)
+    assert 0 < s["sinkage_m"] < 0.5 * 0.085
+    assert 0.0 <= s["rebound_ratio"] <= 1.0
+    # Fx = traction - motion resistance, by construction of the split
+    assert s["longitudinal_force_N"] == pytest.approx(s["traction_N"] - s["motion_resistance_N"], rel=1e-6, abs=1e-6)
+
+
+def test_time_series_and_recording(run):
+    s, d = run
+    ts = pd.read_csv(d / "timeseries.csv")
+    for col in ("time_s", "x_m", "sinkage_m", "vertical_force_N", "longitudinal_force_N", "motion_resistance_N",
+                "traction_N", "torque_Nm", "mu_eq", "h1_m", "rebound_ratio"):
+        assert col in ts.columns
+    lam = ts["rebound_ratio"].dropna()
+    assert ((lam >= 0) & (lam <= 1)).all()
+    # the tire moved at the prescribed ground speed once driving
+    drive = ts[ts["time_s"] > 0.15]
+    v = np.diff(drive["x_m"]) / np.diff(drive["time_s"])
+    assert np.allclose(v, 3.0, rtol=1e-6)
+    rrd = summarize_rrd(d / "recording.rrd")
+    assert {"/particles", "/bodies/tire", "/plots/sinkage_m", "/plots/vertical_force_N"} <= set(rrd["entities"])
+    assert rrd["frames"]["/particles"] >= 5 and rrd["size_bytes"] < 5e6
+
+
+def test_rigid_floor_gives_no_sinkage_and_mu_eq_equal_to_the_friction(cfg, bed, tmp_path):
+    """All grains fixed: a rough rigid floor. At slip 1 the tread slides everywhere, so the
+    traction is the Coulomb limit: mu_eq = mu(snow-rubber); the sinkage is only the Hertz overlap."""
+    s = run_tire_test(cfg, bed, 3000.0, 1.0, 0, tmp_path, progress=False, rigid_bed=True)
+    mu = cfg["contact"]["snow_rubber"]["friction"]
+    assert abs(s["sinkage_m"]) < 0.2 * cfg["snow"]["particle_radius_m"]
+    assert s["mu_eq"] == pytest.approx(mu, rel=0.05)
+    assert s["vertical_force_N"] == pytest.approx(3000.0, rel=0.03)
+
+
+def test_bad_tire_arguments_are_refused(cfg, bed, tmp_path):
+    with pytest.raises(ValueError, match="slip must be in"):
+        run_tire_test(cfg, bed, 3000.0, 2.0, 0, tmp_path)
+    with pytest.raises(ValueError, match="load_N must be > 0"):
+        run_tire_test(cfg, bed, 0.0, 0.1, 0, tmp_path)
+    long_cfg = {**cfg, "tire_test": {**cfg["tire_test"], "travel_m": 5.0}}
+    with pytest.raises(ValueError, match="tire_test.travel_m=5.0 m leaves the bed"):
+        run_tire_test(long_cfg, bed, 3000.0, 0.1, 0, tmp_path)
+    r, b = tire_geometry(cfg)
+    assert r == pytest.approx(0.31595) and b == pytest.approx(0.205)
