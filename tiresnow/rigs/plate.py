@@ -36,7 +36,7 @@ from .snow import PLATE_DIAMETERS, STEEL, SNOW, SYMMETRY, materials, simulation_
 QUARTER = 4.0  # the simulated quarter disk carries 1/4 of the load
 
 
-def _validate(cfg, bed, radius_m, load_N):
+def _validate(cfg, bed, radius_m, load_N, symmetric=True):
     d = 2.0 * cfg["snow"]["particle_radius_m"]
     if not (radius_m > 0 and math.isfinite(radius_m)):
         raise ValueError(f"radius_m must be > 0, got {radius_m!r}")
@@ -45,13 +45,17 @@ def _validate(cfg, bed, radius_m, load_N):
                          f"the fidelity floor is {PLATE_DIAMETERS:g} (radius_m >= {PLATE_DIAMETERS * d / 2:g} m)")
     if not (load_N > 0 and math.isfinite(load_N)):
         raise ValueError(f"load_N must be > 0, got {load_N!r}")
-    if radius_m > 0.9 * min(bed.size):
-        raise ValueError(f"radius_m={radius_m:g} m does not fit the quarter bed {bed.size} m "
-                         f"(radius_m <= {0.9 * min(bed.size):.3g} m)")
+    fit = (0.9 if symmetric else 0.45) * min(bed.size)  # quarter bed: plate axis in its corner
+    if radius_m > fit:
+        raise ValueError(f"radius_m={radius_m:g} m does not fit the bed {bed.size} m "
+                         f"(radius_m <= {fit:.3g} m)")
 
 
-def build_plate_simulation(cfg, bed, radius_m, load_N):
-    """The plate-test :class:`~tiresnow.dem.Simulation` and the plate's body index."""
+def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=True):
+    """The plate-test :class:`~tiresnow.dem.Simulation` and the plate's body index.
+
+    ``symmetric``: the bed is a quarter with mirror walls (default); False: a full bed with the
+    plate at its centre (used to check the symmetry, ``benchmarks/domain_check.py``)."""
     p = cfg["plate_test"]
     mats, inter = materials(cfg)
     lx, ly = bed.size
@@ -59,32 +63,34 @@ def build_plate_simulation(cfg, bed, radius_m, load_N):
     sim = dem.Simulation(mats, interactions=inter, domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, top)),
                          **simulation_options(cfg))
     bed.add_to(sim, material=SNOW, walls=False)
+    share = QUARTER if symmetric else 1.0
+    side = SYMMETRY if symmetric else STEEL
     sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
-    sim.add_plane((0, 0, 0), (1, 0, 0), SYMMETRY)
-    sim.add_plane((0, 0, 0), (0, 1, 0), SYMMETRY)
+    sim.add_plane((0, 0, 0), (1, 0, 0), side)
+    sim.add_plane((0, 0, 0), (0, 1, 0), side)
     sim.add_plane((lx, 0, 0), (-1, 0, 0), STEEL)
     sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
     thick = p["plate_thickness_m"]
     gap = 0.25 * cfg["snow"]["particle_radius_m"]
     z0 = bed.surface_height + 0.5 * thick + gap
-    quarter_load = load_N / QUARTER
-    ramp = ([0.0, p["load_ramp_s"]], [[0, 0, 0, 0, 0, 0], [0, 0, -quarter_load, 0, 0, 0]])
-    mass = p["plate_mass_kg"] / QUARTER
-    plate = sim.add_body(dem.disk(radius_m, thick, position=(0.0, 0.0, z0), material=STEEL, mass=mass,
+    ramp = ([0.0, p["load_ramp_s"]], [[0, 0, 0, 0, 0, 0], [0, 0, -load_N / share, 0, 0, 0]])
+    centre = (0.0, 0.0) if symmetric else (0.5 * lx, 0.5 * ly)
+    plate = sim.add_body(dem.disk(radius_m, thick, position=(*centre, z0), material=STEEL,
+                                  mass=p["plate_mass_kg"] / share,
                                   inertia=(1.0, 1.0, 1.0), free=(False, False, True, False, False, False),
-                                  load=ramp, damping=p["damping_N_s_m"] / QUARTER))
-    return sim, plate
+                                  load=ramp, damping=p["damping_N_s_m"] / share))
+    return sim, plate, share
 
 
-def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True):
+def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric=True):
     """Run one plate test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
     ``out_dir`` (atomically) and return the summary dict (SI; keys listed in the module docs)."""
-    _validate(cfg, bed, radius_m, load_N)
+    _validate(cfg, bed, radius_m, load_N, symmetric)
     p = cfg["plate_test"]
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     wall0 = time.perf_counter()
-    sim, plate = build_plate_simulation(cfg, bed, radius_m, load_N)
+    sim, plate, share = build_plate_simulation(cfg, bed, radius_m, load_N, symmetric)
     surface = bed.surface_height
     half_t = 0.5 * p["plate_thickness_m"]
 
@@ -92,7 +98,7 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True):
         return surface - (s.body(plate).position[2] - half_t)
 
     def force(s):
-        return QUARTER * s.body(plate).contact_force[2]
+        return share * s.body(plate).contact_force[2]
 
     quantities = {"depth_m": depth, "contact_force_N": force,
                   "velocity_m_s": lambda s: s.body(plate).velocity[2],

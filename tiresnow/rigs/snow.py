@@ -113,31 +113,32 @@ def _pack(cfg, size, depth, seed, progress=None) -> Bed:
                     n_chunks=cfg["dem"]["threads"], progress=progress)
 
 
-def plate_bed_size(cfg):
+def plate_bed_size(cfg, symmetric=True):
     """Footprint of the simulated plate bed: one quarter of the paper's (two mirror walls
-    through the plate's axis; see README "Domain")."""
+    through the plate's axis; see README "Domain"), or all of it (``symmetric=False``)."""
     p = cfg["plate_test"]
-    return 0.5 * p["bed_length_m"], 0.5 * p["bed_width_m"]
+    f = 0.5 if symmetric else 1.0
+    return f * p["bed_length_m"], f * p["bed_width_m"]
 
 
-def tire_bed_size(cfg):
+def tire_bed_size(cfg, symmetric=True):
     """Footprint of the simulated tire bed: full length, half the width (mirror wall at the
-    tire's mid-plane; see README "Domain")."""
+    tire's mid-plane; see README "Domain"), or the full width (``symmetric=False``)."""
     t = cfg["tire_test"]
-    return t["bed_length_m"], 0.5 * t["bed_width_m"]
+    return t["bed_length_m"], (0.5 if symmetric else 1.0) * t["bed_width_m"]
 
 
-def make_plate_bed(cfg, deep=False, progress=None) -> Bed:
+def make_plate_bed(cfg, deep=False, progress=None, symmetric=True) -> Bed:
     """The plate-test bed (quarter footprint), ``deep``: twice the configured depth (control)."""
     check_fidelity(cfg, ("plate",))
     p = cfg["plate_test"]
-    return _pack(cfg, plate_bed_size(cfg), p["bed_depth_m"] * (2 if deep else 1), p["seed"], progress)
+    return _pack(cfg, plate_bed_size(cfg, symmetric), p["bed_depth_m"] * (2 if deep else 1), p["seed"], progress)
 
 
-def make_tire_bed(cfg, repeat, progress=None) -> Bed:
+def make_tire_bed(cfg, repeat, progress=None, symmetric=True) -> Bed:
     """The tire-test bed of replicate ``repeat`` (seed = tire_test.seed + repeat)."""
     check_fidelity(cfg, ("tire",))
     t = cfg["tire_test"]
     if not 0 <= repeat < t["repeats"]:
         raise ValueError(f"repeat must be in [0, {t['repeats'] - 1}], got {repeat}")
-    return _pack(cfg, tire_bed_size(cfg), t["bed_depth_m"], t["seed"] + repeat, progress)
+    return _pack(cfg, tire_bed_size(cfg, symmetric), t["bed_depth_m"], t["seed"] + repeat, progress)

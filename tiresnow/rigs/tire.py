@@ -46,7 +46,7 @@ HALF = 2.0  # the simulated half tire carries Fz / 2
 RAMP_S = 0.02
 
 
-def _validate(cfg, bed, load_N, slip):
+def _validate(cfg, bed, load_N, slip, symmetric=True):
     t = cfg["tire_test"]
     if not (load_N > 0 and math.isfinite(load_N)):
         raise ValueError(f"load_N must be > 0, got {load_N!r}")
@@ -58,8 +58,9 @@ def _validate(cfg, bed, load_N, slip):
     if t["travel_m"] > room:
         raise ValueError(f"tire_test.travel_m={t['travel_m']} m leaves the bed: at most {room:.3f} m "
                          f"fits a {bed.size[0]} m bed (start {x0:.3f} m, radius {r:.3f} m)")
-    if 0.5 * b > bed.size[1]:
-        raise ValueError(f"tire width {b} m does not fit the half bed width {bed.size[1]} m")
+    share = 0.5 if symmetric else 1.0  # half bed: the tire's mid-plane on the mirror wall
+    if share * b > bed.size[1]:
+        raise ValueError(f"tire width {b} m does not fit the bed width {bed.size[1] / share} m")
 
 
 def start_x(cfg):
@@ -68,8 +69,9 @@ def start_x(cfg):
     return 0.6 * r
 
 
-def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False):
-    """The tire-test :class:`~tiresnow.dem.Simulation` and the tire's body index.
+def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=True):
+    """The tire-test :class:`~tiresnow.dem.Simulation`, the tire's body index and the share of
+    the tire simulated (2: half behind the mirror wall; 1: ``symmetric=False``, full width).
 
     ``rigid_bed``: hold every grain fixed (a rigid, rough floor; used to check the rig).
     """
@@ -83,36 +85,39 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False):
     idx = bed.add_to(sim, material=SNOW, walls=False)
     if rigid_bed:
         sim.fixed[idx] = True
+    share = HALF if symmetric else 1.0
+    y0 = 0.0 if symmetric else 0.5 * ly
     sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
-    sim.add_plane((0, 0, 0), (0, 1, 0), SYMMETRY)
+    sim.add_plane((0, 0, 0), (0, 1, 0), SYMMETRY if symmetric else STEEL)
     sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
     sim.add_plane((0, 0, 0), (1, 0, 0), STEEL)
     sim.add_plane((lx, 0, 0), (-1, 0, 0), STEEL)
     gap = 0.25 * cfg["snow"]["particle_radius_m"]
     z0 = bed.surface_height + r + gap
-    fz = load_N / HALF
+    fz = load_N / share
     t_drop, v = t["drop_time_s"], t["speed_m_s"]
     omega = (1.0 + slip) * v / r
     load = ([0.0, 0.2 * t_drop], [[0] * 6, [0, 0, -fz, 0, 0, 0]])
     vel = ([0.0, t_drop, t_drop + RAMP_S], [[0] * 6, [0] * 6, [v, 0, 0, 0, omega, 0]])
-    m = t["tire_mass_kg"] / HALF
+    m = t["tire_mass_kg"] / share
     inertia = m * r * r  # a hoop; only the spin DOF would use it, and it is prescribed
     tire = sim.add_body(dem.wheel(r, b, shoulder_radius=cfg["tire_test"]["shoulder_radius_m"],
-                                  position=(start_x(cfg), 0.0, z0), material=RUBBER, mass=m,
+                                  position=(start_x(cfg), y0, z0), material=RUBBER, mass=m,
                                   inertia=(inertia,) * 3, free=(False, False, True, False, False, False),
-                                  load=load, velocity=vel, damping=t["damping_N_s_m"] / HALF))
-    return sim, tire
+                                  load=load, velocity=vel, damping=t["damping_N_s_m"] / share))
+    return sim, tire, share
 
 
-def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_bed=False):
+def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_bed=False, symmetric=True):
     """Run one tire test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
     ``out_dir`` (atomically) and return the summary dict (SI)."""
-    _validate(cfg, bed, load_N, slip)
+    _validate(cfg, bed, load_N, slip, symmetric)
     t = cfg["tire_test"]
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     wall0 = time.perf_counter()
-    sim, tire = build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=rigid_bed)
+    sim, tire, share = build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=rigid_bed, symmetric=symmetric)
+    y0 = sim.body(tire).position[1]
     r, b = tire_geometry(cfg)
     surface = bed.surface_height
     grain = cfg["snow"]["particle_radius_m"]
@@ -122,7 +127,8 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
         return s.body(tire).position[2] - r
 
     def h1(s):
-        rut = rut_height(s.positions, s.radii, s.body(tire).position[0], r, 0.5 * b, 4 * grain)
+        p = s.positions - (0.0, y0, 0.0)  # y measured from the tire's mid-plane
+        rut = rut_height(p, s.radii, s.body(tire).position[0], r, 0.5 * b, 4 * grain)
         h0 = surface - low(s)
         if not (math.isfinite(rut) and h0 > 0):
             return float("nan")
@@ -131,11 +137,11 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     quantities = {
         "x_m": lambda s: s.body(tire).position[0],
         "sinkage_m": lambda s: surface - low(s),
-        "vertical_force_N": lambda s: HALF * s.body(tire).contact_force[2],
-        "longitudinal_force_N": lambda s: HALF * s.body(tire).contact_force[0],
-        "motion_resistance_N": lambda s: -HALF * s.body(tire).normal_force[0],
-        "traction_N": lambda s: HALF * s.body(tire).tangential_force[0],
-        "torque_Nm": lambda s: -HALF * s.body(tire).contact_torque[1],
+        "vertical_force_N": lambda s: share * s.body(tire).contact_force[2],
+        "longitudinal_force_N": lambda s: share * s.body(tire).contact_force[0],
+        "motion_resistance_N": lambda s: -share * s.body(tire).normal_force[0],
+        "traction_N": lambda s: share * s.body(tire).tangential_force[0],
+        "torque_Nm": lambda s: -share * s.body(tire).contact_torque[1],
         "h1_m": h1,
     }
     rec_tmp, rec_final = io.recording_paths(out_dir)
