@@ -1,9 +1,10 @@
 """Domain reductions, measured: mirror walls and a shorter tire bed against the full domain.
 
-The rigs simulate a quarter of the plate bed (two frictionless mirror walls through the plate's
-axis) and half of the tire bed's width (a mirror wall in the tire's mid-plane). This script runs
-the same test with and without each reduction and prints the relative change of sinkage and
-forces, the evidence the README quotes.
+The rigs can simulate a quarter of the plate bed (two frictionless mirror walls through the
+plate's axis) and half of the tire bed's width (a mirror wall in the tire's mid-plane), and the
+default tire bed is 1.0 m long instead of the paper's 2.0 m. This script runs the same test with
+and without each reduction and prints the relative change of sinkage and forces, the evidence
+the README quotes (the mirrors were measured too large a bias and are off by default).
 
     python benchmarks/domain_check.py tire     # half vs full width; 1.0 m vs 2.0 m bed
     python benchmarks/domain_check.py plate    # quarter vs full plate bed (0.6 m footprint)
@@ -34,8 +35,8 @@ def _row(label, s, keys, ref=None):
 
 def tire(load, slip):
     runs = {}
-    for label, over, symmetric in (("half width, 1.0 m bed (default)", {"bed_length_m": 1.0, "travel_m": 0.45}, True),
-                                   ("full width, 1.0 m bed", {"bed_length_m": 1.0, "travel_m": 0.45}, False),
+    for label, over, symmetric in (("half width, 1.0 m bed", {"bed_length_m": 1.0, "travel_m": 0.45}, True),
+                                   ("full width, 1.0 m bed (default)", {"bed_length_m": 1.0, "travel_m": 0.45}, False),
                                    ("half width, 2.0 m bed (paper)", {"bed_length_m": 2.0, "travel_m": 1.2}, True)):
         cfg = load_config(overrides={"tire_test": over})
         bed = make_tire_bed(cfg, 0, symmetric=symmetric)
@@ -47,7 +48,7 @@ def tire(load, slip):
 def plate(radius, load):
     cfg = load_config(overrides={"plate_test": {"bed_length_m": 0.6, "bed_width_m": 0.6}})
     ref = None
-    for label, symmetric in (("quarter bed (default)", True), ("full bed", False)):
+    for label, symmetric in (("quarter bed", True), ("full bed (default)", False)):
         bed = make_plate_bed(cfg, symmetric=symmetric)
         with tempfile.TemporaryDirectory() as d:
             s = run_plate_test(cfg, bed, radius, load, d, progress=False, symmetric=symmetric)

@@ -43,6 +43,7 @@ plate_test:                       # Bekker flat-plate test (paper §2.3.1)
   bed_depth_m: 0.2
   plate_thickness_m: 0.02
   plate_mass_kg: 10.0
+  symmetry: none                  # none | quarter (mirror walls bias the sinkage: README "Domain")
   damping_N_s_m: 3000.0            # load-frame damper on the plate (force -c v; zero at rest)
   load_ramp_s: 0.15
   max_time_s: 1.0
@@ -59,13 +60,14 @@ tire_test:                        # tire driven over the snow bed (paper §2.3.2
   slips: [0.05, 0.08, 0.10, 0.12, 0.15]
   repeats: 15                     # one bed per repeat seed, shared by all cells
   speed_m_s: 3.0
-  bed_length_m: 2.0
+  bed_length_m: 1.0               # paper 2.0 m: the 1.0 m bed gives the same steady state (README)
   bed_width_m: 0.4
   bed_depth_m: 0.12
   tire_mass_kg: 20.0
+  symmetry: none                  # none | half (mirror wall biases the sinkage: README "Domain")
   damping_N_s_m: 3000.0            # vertical damper on the tire (force -c v_z)
   drop_time_s: 0.15               # settle under the dead load before driving
-  travel_m: 1.2                   # distance driven (steady window detected inside it)
+  travel_m: 0.45                  # distance driven (steady window detected inside it)
   steady_window_s: 0.1
   seed: 100
 

@@ -243,6 +243,11 @@ properties:
         exclusiveMinimum: 0.0
         maximum: 1000.0
         default: 10.0
+      symmetry:
+        description: "Simulated domain: none (the whole bed) or quarter (two frictionless mirror walls through the plate axis; measured: +35 % sinkage against the full bed, see README)."
+        type: string
+        enum: [none, quarter]
+        default: none
       damping_N_s_m:
         description: "Viscous damper on the plate's vertical DOF, force -c v [N s/m] (removes rattling on grains; zero at rest)."
         type: number
@@ -337,7 +342,7 @@ properties:
         type: number
         minimum: 0.1
         maximum: 20.0
-        default: 2.0
+        default: 1.0
       bed_width_m:
         description: "Tire bed width (y) [m] (paper: 0.4)."
         type: number
@@ -356,6 +361,11 @@ properties:
         exclusiveMinimum: 0.0
         maximum: 1000.0
         default: 20.0
+      symmetry:
+        description: "Simulated domain: none (the whole width) or half (a frictionless mirror wall in the tire mid-plane; measured: +9.6 % sinkage against the full width, see README)."
+        type: string
+        enum: [none, half]
+        default: none
       damping_N_s_m:
         description: "Viscous damper on the tire's vertical DOF, force -c v [N s/m] (removes rattling on grains; zero at rest)."
         type: number
@@ -373,7 +383,7 @@ properties:
         type: number
         exclusiveMinimum: 0.0
         maximum: 100.0
-        default: 1.2
+        default: 0.45
       steady_window_s:
         description: "Length of the sliding window used to detect steady state [s]."
         type: number

@@ -63,7 +63,7 @@ def test_every_key_is_in_the_schema_and_documented():
 def test_unit_suffixes_on_dimensional_keys():
     # a key that ends in a unit suffix is documented with that unit
     units = {"_m": "[m]", "_N": "[N]", "_Pa": "[Pa]", "_s": "[s]", "_kg": "[kg]", "_kg_m3": "[kg/m^3]",
-             "_J_m3": "[J/m^3]", "_m_s": "[m/s]", "_mb": "[MB]", "_min": "[min]"}
+             "_J_m3": "[J/m^3]", "_m_s": "[m/s]", "_N_s_m": "[N s/m]", "_mb": "[MB]", "_min": "[min]"}
     for path, sub in _walk(SCHEMA):
         name = path.rsplit(".", 1)[-1]
         suffix = max((s for s in units if name.endswith(s)), key=len, default=None)

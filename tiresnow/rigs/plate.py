@@ -4,9 +4,11 @@ Set-up (paper §2.3.1, REFERENCE.md §1): a solid steel disk of radius a and thi
 just above the undisturbed surface (the mean height of the bed's top grains) and loaded by a dead
 load ramped linearly from 0 to F over ``load_ramp_s``; its vertical DOF is free, all others are
 held, and a load-frame damper ``damping_N_s_m`` (force -c v) keeps the light disk from rattling
-on the grains (it vanishes at rest, so the equilibrium is unchanged). The simulated bed is one quarter of the paper's footprint: the disk's axis stands on the
-corner where two frictionless mirror walls meet, so the quarter disk carries F/4 and every
-force is reported for the whole disk (x4).
+on the grains (it vanishes at rest, so the equilibrium is unchanged). The simulated bed is the paper's footprint with the disk at its centre; with
+``plate_test.symmetry: quarter`` it is one quarter of it, the disk's axis on the corner where two
+frictionless mirror walls meet, so the quarter disk carries F/4 and every force is reported for
+the whole disk (x4). The mirror walls bias the sinkage (measured: +35 % against the full bed,
+``benchmarks/domain_check.py``), so the default is the full bed.
 
 Measured every output interval: depth of the disk's face below the undisturbed surface z, the
 contact force (whole disk), the disk's velocity. Equilibrium: after the ramp, over the last
@@ -31,7 +33,7 @@ from tiresnow.dem.observers import ProgressLine
 
 from . import io
 from .probe import RigProbe, make_recorder
-from .snow import PLATE_DIAMETERS, STEEL, SNOW, SYMMETRY, materials, simulation_options
+from .snow import PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, materials, plate_symmetric, simulation_options
 
 QUARTER = 4.0  # the simulated quarter disk carries 1/4 of the load
 
@@ -51,12 +53,13 @@ def _validate(cfg, bed, radius_m, load_N, symmetric=True):
                          f"(radius_m <= {fit:.3g} m)")
 
 
-def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=True):
+def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
     """The plate-test :class:`~tiresnow.dem.Simulation` and the plate's body index.
 
     ``symmetric``: the bed is a quarter with mirror walls (default); False: a full bed with the
     plate at its centre (used to check the symmetry, ``benchmarks/domain_check.py``)."""
     p = cfg["plate_test"]
+    symmetric = plate_symmetric(cfg, symmetric)
     mats, inter = materials(cfg)
     lx, ly = bed.size
     top = bed.height * 3 + 0.2
@@ -82,9 +85,10 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=True):
     return sim, plate, share
 
 
-def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric=True):
+def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric=None):
     """Run one plate test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
     ``out_dir`` (atomically) and return the summary dict (SI; keys listed in the module docs)."""
+    symmetric = plate_symmetric(cfg, symmetric)
     _validate(cfg, bed, radius_m, load_N, symmetric)
     p = cfg["plate_test"]
     out_dir = Path(out_dir)

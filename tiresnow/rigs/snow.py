@@ -113,29 +113,41 @@ def _pack(cfg, size, depth, seed, progress=None) -> Bed:
                     n_chunks=cfg["dem"]["threads"], progress=progress)
 
 
-def plate_bed_size(cfg, symmetric=True):
-    """Footprint of the simulated plate bed: one quarter of the paper's (two mirror walls
-    through the plate's axis; see README "Domain"), or all of it (``symmetric=False``)."""
+def plate_symmetric(cfg, symmetric=None):
+    """Whether the plate rig simulates a quarter bed (``plate_test.symmetry``, or the override)."""
+    return cfg["plate_test"]["symmetry"] == "quarter" if symmetric is None else bool(symmetric)
+
+
+def tire_symmetric(cfg, symmetric=None):
+    """Whether the tire rig simulates half the width (``tire_test.symmetry``, or the override)."""
+    return cfg["tire_test"]["symmetry"] == "half" if symmetric is None else bool(symmetric)
+
+
+def plate_bed_size(cfg, symmetric=None):
+    """Footprint of the simulated plate bed: the paper's, or one quarter of it with two mirror
+    walls through the plate's axis (``plate_test.symmetry: quarter``; README "Domain")."""
+    symmetric = plate_symmetric(cfg, symmetric)
     p = cfg["plate_test"]
     f = 0.5 if symmetric else 1.0
     return f * p["bed_length_m"], f * p["bed_width_m"]
 
 
-def tire_bed_size(cfg, symmetric=True):
-    """Footprint of the simulated tire bed: full length, half the width (mirror wall at the
-    tire's mid-plane; see README "Domain"), or the full width (``symmetric=False``)."""
+def tire_bed_size(cfg, symmetric=None):
+    """Footprint of the simulated tire bed: the configured one, or half its width with a mirror
+    wall in the tire's mid-plane (``tire_test.symmetry: half``; README "Domain")."""
+    symmetric = tire_symmetric(cfg, symmetric)
     t = cfg["tire_test"]
     return t["bed_length_m"], (0.5 if symmetric else 1.0) * t["bed_width_m"]
 
 
-def make_plate_bed(cfg, deep=False, progress=None, symmetric=True) -> Bed:
+def make_plate_bed(cfg, deep=False, progress=None, symmetric=None) -> Bed:
     """The plate-test bed (quarter footprint), ``deep``: twice the configured depth (control)."""
     check_fidelity(cfg, ("plate",))
     p = cfg["plate_test"]
     return _pack(cfg, plate_bed_size(cfg, symmetric), p["bed_depth_m"] * (2 if deep else 1), p["seed"], progress)
 
 
-def make_tire_bed(cfg, repeat, progress=None, symmetric=True) -> Bed:
+def make_tire_bed(cfg, repeat, progress=None, symmetric=None) -> Bed:
     """The tire-test bed of replicate ``repeat`` (seed = tire_test.seed + repeat)."""
     check_fidelity(cfg, ("tire",))
     t = cfg["tire_test"]

@@ -5,9 +5,12 @@ width B (ISO size code) and rounded shoulders, spinning about y, is placed just 
 undisturbed surface near the bed's start. Phase 1 (``drop_time_s``): the dead load Fz is ramped on
 over a fifth of the drop, vertical DOF free, no motion otherwise. Phase 2: ground speed v along
 +x and angular speed w = (1 + s) v / R are ramped on over 20 ms and held, the vertical DOF stays
-free; the run ends after ``travel_m``. The simulated bed is half the paper's width behind a
-frictionless mirror wall in the tire's mid-plane (y = 0), so the half tire carries Fz/2 and every
-force is reported for the whole tire (x2).
+free (a vertical damper ``damping_N_s_m``, force -c v_z, keeps the tire from rattling); the run
+ends after ``travel_m``. The simulated bed is the configured one, the tire on its centre line;
+with ``tire_test.symmetry: half`` it is half the width behind a frictionless mirror wall in the
+tire's mid-plane (y = 0), so the half tire carries Fz/2 and every force is reported for the whole tire (x2); the mirror biases
+the sinkage (measured +9.6 % against the full width, ``benchmarks/domain_check.py``), so the
+default is the full width with the tire on the bed's centre line.
 
 Sign conventions (forces on the tire): longitudinal force Fx = total contact force along +x;
 motion resistance Rx = -(x-part of the normal contact forces) (compaction, opposes motion);
@@ -40,7 +43,7 @@ from tiresnow.dem.observers import ProgressLine
 from . import io
 from .measure import detect_steady, rut_height
 from .probe import RigProbe, make_recorder
-from .snow import RUBBER, SNOW, STEEL, SYMMETRY, materials, simulation_options, tire_geometry
+from .snow import RUBBER, SNOW, STEEL, SYMMETRY, materials, simulation_options, tire_geometry, tire_symmetric
 
 HALF = 2.0  # the simulated half tire carries Fz / 2
 RAMP_S = 0.02
@@ -69,13 +72,14 @@ def start_x(cfg):
     return 0.6 * r
 
 
-def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=True):
+def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=None):
     """The tire-test :class:`~tiresnow.dem.Simulation`, the tire's body index and the share of
     the tire simulated (2: half behind the mirror wall; 1: ``symmetric=False``, full width).
 
     ``rigid_bed``: hold every grain fixed (a rigid, rough floor; used to check the rig).
     """
     t = cfg["tire_test"]
+    symmetric = tire_symmetric(cfg, symmetric)
     r, b = tire_geometry(cfg)
     mats, inter = materials(cfg)
     lx, ly = bed.size
@@ -108,9 +112,10 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Tru
     return sim, tire, share
 
 
-def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_bed=False, symmetric=True):
+def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_bed=False, symmetric=None):
     """Run one tire test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
     ``out_dir`` (atomically) and return the summary dict (SI)."""
+    symmetric = tire_symmetric(cfg, symmetric)
     _validate(cfg, bed, load_N, slip, symmetric)
     t = cfg["tire_test"]
     out_dir = Path(out_dir)
