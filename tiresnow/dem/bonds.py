@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._numba import FASTMATH, njit
+from .contact import rotate_into_plane
 
 __all__ = ["BondModel", "find_bond_pairs", "make_bonds"]
 
@@ -203,40 +204,14 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     wbz = wz - wn * nz
     st = bonds_state[k]
     # shear force: rotate into the tangent plane keeping its magnitude, then increment
-    sx = st[0]
-    sy = st[1]
-    sz = st[2]
-    s2 = sx * sx + sy * sy + sz * sz
-    sn = sx * nx + sy * ny + sz * nz
-    sx -= sn * nx
-    sy -= sn * ny
-    sz -= sn * nz
-    p2 = sx * sx + sy * sy + sz * sz
-    if p2 > 0.0:
-        c = math.sqrt(s2 / p2)
-        sx *= c
-        sy *= c
-        sz *= c
+    sx, sy, sz = rotate_into_plane(st[0], st[1], st[2], nx, ny, nz)
     sx -= ks * area * vtx * dt
     sy -= ks * area * vty * dt
     sz -= ks * area * vtz * dt
     # twist moment: keep along n
     mt = st[3] * nx + st[4] * ny + st[5] * nz - ks * polar * wn * dt
     # bending moment: rotate into the tangent plane, then increment
-    bx = st[6]
-    by = st[7]
-    bz = st[8]
-    b2 = bx * bx + by * by + bz * bz
-    bn = bx * nx + by * ny + bz * nz
-    bx -= bn * nx
-    by -= bn * ny
-    bz -= bn * nz
-    q2 = bx * bx + by * by + bz * bz
-    if q2 > 0.0:
-        c = math.sqrt(b2 / q2)
-        bx *= c
-        by *= c
-        bz *= c
+    bx, by, bz = rotate_into_plane(st[6], st[7], st[8], nx, ny, nz)
     bx -= kn * inertia * wbx * dt
     by -= kn * inertia * wby * dt
     bz -= kn * inertia * wbz * dt

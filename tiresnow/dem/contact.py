@@ -58,6 +58,24 @@ _SQRT_5_6 = math.sqrt(5.0 / 6.0)
 
 
 @njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
+def rotate_into_plane(x, y, z, nx, ny, nz):
+    """Project (x, y, z) onto the plane normal to the unit n and rescale it to its old length:
+    how a stored tangential displacement, force or moment follows a contact that rotates."""
+    m2 = x * x + y * y + z * z
+    if m2 == 0.0:
+        return x, y, z
+    c = x * nx + y * ny + z * nz
+    x -= c * nx
+    y -= c * ny
+    z -= c * nz
+    p2 = x * x + y * y + z * z
+    if p2 == 0.0:
+        return x, y, z
+    s = math.sqrt(m2 / p2)
+    return x * s, y * s, z * s
+
+
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k_coh, area,
                 vx, vy, vz, wx, wy, wz, dt, hist, rhist, k, rolling_model, i_eff, eta_r):
     """Force and rolling torque on body i for one contact (see module docstring).
@@ -92,21 +110,7 @@ def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k
     vtx = vx - vn * nx
     vty = vy - vn * ny
     vtz = vz - vn * nz
-    hx = hist[k, 0]
-    hy = hist[k, 1]
-    hz = hist[k, 2]
-    h2 = hx * hx + hy * hy + hz * hz
-    if h2 > 0.0:
-        hn = hx * nx + hy * ny + hz * nz
-        hx -= hn * nx
-        hy -= hn * ny
-        hz -= hn * nz
-        p2 = hx * hx + hy * hy + hz * hz
-        if p2 > 0.0:
-            s = math.sqrt(h2 / p2)
-            hx *= s
-            hy *= s
-            hz *= s
+    hx, hy, hz = rotate_into_plane(hist[k, 0], hist[k, 1], hist[k, 2], nx, ny, nz)
     hx += vtx * dt
     hy += vty * dt
     hz += vtz * dt
@@ -151,21 +155,7 @@ def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k
                 mry = c * wry
                 mrz = c * wrz
         else:
-            mx = rhist[k, 0]
-            my = rhist[k, 1]
-            mz = rhist[k, 2]
-            m2 = mx * mx + my * my + mz * mz
-            if m2 > 0.0:
-                mn = mx * nx + my * ny + mz * nz
-                mx -= mn * nx
-                my -= mn * ny
-                mz -= mn * nz
-                q2 = mx * mx + my * my + mz * mz
-                if q2 > 0.0:
-                    s = math.sqrt(m2 / q2)
-                    mx *= s
-                    my *= s
-                    mz *= s
+            mx, my, mz = rotate_into_plane(rhist[k, 0], rhist[k, 1], rhist[k, 2], nx, ny, nz)
             kr = 2.25 * (4.0 / 3.0 * e_eff * sq) * mu_r * mu_r * r_eff * r_eff
             mx -= kr * wrx * dt
             my -= kr * wry * dt
