@@ -81,12 +81,10 @@ def parser():
 def _config(paths):
     from tiresnow.config import ConfigError, load_config
 
-    default = Path(__file__).resolve().parent.parent / "config" / "config.yaml"
-    files = list(paths) or ([default] if default.exists() else [])
     try:
-        return load_config(*files)
+        return load_config(*paths)  # no paths: config/config.yaml
     except (ConfigError, OSError) as exc:
-        raise SystemExit(_fail(str(exc)))
+        raise SystemExit(_fail(str(exc))) from None
 
 
 def _fail(message):
@@ -112,12 +110,18 @@ def main(argv=None):
     progress = (lambda m: print(m, file=sys.stderr)) if not args.quiet else None
     try:
         if args.command == "plate":
+            from tiresnow.rigs.plate import check_plate_args
+
+            check_plate_args(cfg, args.radius, args.load)
             rigs.check_fidelity(cfg, ("plate",))
             bed = rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
             summary = rigs.run_plate_test(cfg, bed, args.radius, args.load, args.out, progress=not args.quiet)
         else:
             if args.seed >= cfg["tire_test"]["repeats"]:
                 return _fail(f"--seed must be in [0, {cfg['tire_test']['repeats'] - 1}] (tire_test.repeats)")
+            from tiresnow.rigs.tire import check_tire_args
+
+            check_tire_args(args.load, args.slip)
             rigs.check_fidelity(cfg, ("tire",))
             bed = rigs.make_tire_bed(cfg, args.seed, progress=progress)
             summary = rigs.run_tire_test(cfg, bed, args.load, args.slip, args.seed, args.out,

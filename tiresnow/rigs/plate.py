@@ -38,7 +38,8 @@ from .snow import PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, materials, plate_symme
 QUARTER = 4.0  # the simulated quarter disk carries 1/4 of the load
 
 
-def _validate(cfg, bed, radius_m, load_N, symmetric=True):
+def check_plate_args(cfg, radius_m, load_N):
+    """Refuse a plate radius or load out of range (before any bed is packed)."""
     d = 2.0 * cfg["snow"]["particle_radius_m"]
     if not (radius_m > 0 and math.isfinite(radius_m)):
         raise ValueError(f"radius_m must be > 0, got {radius_m!r}")
@@ -47,6 +48,10 @@ def _validate(cfg, bed, radius_m, load_N, symmetric=True):
                          f"the fidelity floor is {PLATE_DIAMETERS:g} (radius_m >= {PLATE_DIAMETERS * d / 2:g} m)")
     if not (load_N > 0 and math.isfinite(load_N)):
         raise ValueError(f"load_N must be > 0, got {load_N!r}")
+
+
+def _validate(cfg, bed, radius_m, load_N, symmetric=True):
+    check_plate_args(cfg, radius_m, load_N)
     fit = (0.9 if symmetric else 0.45) * min(bed.size)  # quarter bed: plate axis in its corner
     if radius_m > fit:
         raise ValueError(f"radius_m={radius_m:g} m does not fit the bed {bed.size} m "

@@ -49,12 +49,17 @@ HALF = 2.0  # the simulated half tire carries Fz / 2
 RAMP_S = 0.02
 
 
-def _validate(cfg, bed, load_N, slip, symmetric=True):
-    t = cfg["tire_test"]
+def check_tire_args(load_N, slip):
+    """Refuse a load or slip out of range (before any bed is packed)."""
     if not (load_N > 0 and math.isfinite(load_N)):
         raise ValueError(f"load_N must be > 0, got {load_N!r}")
     if not (-1.0 < slip <= 1.0):
         raise ValueError(f"slip must be in (-1, 1], got {slip!r}")
+
+
+def _validate(cfg, bed, load_N, slip, symmetric=True):
+    t = cfg["tire_test"]
+    check_tire_args(load_N, slip)
     r, b = tire_geometry(cfg)
     x0 = start_x(cfg)
     room = bed.size[0] - x0 - r
