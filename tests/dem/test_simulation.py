@@ -61,13 +61,21 @@ def test_same_inputs_seed_and_chunks_give_bit_identical_results():
 
 
 def test_observers_fire_on_schedule_and_progress_is_reported():
+    from tiresnow.dem.observers import TimeSeriesProbe
+
     sim = _pile()
     calls = []
     sim.add_observer(lambda s: calls.append(s.step_count), every=7)
+    probe = sim.add_observer(TimeSeriesProbe(n=lambda s: s.n_particles), every=10)
     sim.run_steps(50)
     assert calls == list(range(7, 50, 7))
+    cols = probe.columns()
+    assert np.allclose(cols["time_s"], np.arange(1, 6) * 10 * sim.dt) and (cols["n"] == sim.n_particles).all()
     done, total, wall = sim.progress()
     assert (done, total) == (50, 50) and wall > 0
+    sim.remove_observer(probe)
+    sim.run_steps(10)
+    assert len(probe.rows) == 5
 
 
 def test_api_shapes_and_units():

@@ -29,7 +29,7 @@ import numba
 import numpy as np
 
 from . import integrator as _int
-from .bodies import RigidBody, as_table
+from .bodies import RigidBody
 from .bonds import N_PAR, BondModel, bond_critical_timestep, find_bond_pairs, make_bonds
 from .contact import ROLLING_MODELS
 from .forces import allocate_buffers, compute_forces, reduce_buffers
@@ -344,30 +344,6 @@ class Simulation:
         """A live view of rigid body ``index`` (pose, velocities, contact loads)."""
         return BodyView(self, index)
 
-    def set_body_motion(self, index, *, free=None, velocity=None, load=None):
-        """Change which DOFs of a body are free, its velocity table and/or its load table.
-
-        Tables are as in :class:`RigidBody` (times are absolute simulation times [s]).
-        """
-        body = self.bodies[index]
-        if free is not None:
-            if len(free) != 6:
-                raise ValueError("free: need six booleans")
-            body.free = tuple(bool(f) for f in free)
-        if velocity is not None:
-            body.velocity = velocity
-            body._tables["velocity"] = as_table(velocity, "velocity")
-        if load is not None:
-            body.load = load
-            body._tables["load"] = as_table(load, "load")
-        self._pack_bodies()
-        b = self._b
-        # prescribed DOFs take their table value now
-        for c in range(6):
-            if not b["free"][index, c]:
-                val = _int._table(b["vt_t"][index], b["vt_v"][index], b["vt_n"][index], self.time, c)
-                (b["vel"] if c < 3 else b["omega"])[index, c % 3] = val
-
     # ------------------------------------------------------------------ lists and forces
     def _invalidate(self, particles_changed=False):
         if particles_changed and self._lists is not None:
@@ -566,8 +542,3 @@ class BodyView:
     contact_torque = property(lambda s: s._row()[3:6].copy())
     normal_force = property(lambda s: s._row()[6:9].copy())
     tangential_force = property(lambda s: s._row()[9:12].copy())
-
-    def move_to(self, position):
-        """Place the body's centre at ``position`` [m] (between runs; e.g. before a drop)."""
-        self._sim._b["pos"][self._k] = _vec3(position, "position")
-        self._sim._invalidate()

@@ -2,25 +2,24 @@
 
 from __future__ import annotations
 
-import numpy as np
+from tiresnow.dem.observers import TimeSeriesProbe
 
 from .meshes import rounded_cylinder_mesh
 from .recording import RunRecorder
 
 
-class RigProbe:
-    """Observer ``f(sim)`` sampling ``quantities`` ({column: f(sim) -> float}) every call.
+class RigProbe(TimeSeriesProbe):
+    """A :class:`~tiresnow.dem.observers.TimeSeriesProbe` that also feeds a rerun recorder.
 
-    With a :class:`RunRecorder`, every sample is also logged as plots and, on the recorder's
-    frame schedule, the particles and the body pose are logged too.
+    Every sample of ``quantities`` ({column: f(sim) -> float}) is logged as plots and, on the
+    recorder's frame schedule, the particles and the body pose are logged too.
     """
 
     def __init__(self, quantities, recorder: RunRecorder | None = None, body=None, body_name="body"):
-        self.quantities = quantities
+        super().__init__(**quantities)
         self.recorder = recorder
         self.body = body
         self.body_name = body_name
-        self.rows = []
 
     def attach_body_mesh(self, sim, color):
         if self.recorder is None or self.body is None:
@@ -30,21 +29,16 @@ class RigProbe:
         self.recorder.log_static_body(self.body_name, verts, tris, color=color)
 
     def __call__(self, sim):
-        values = {k: float(f(sim)) for k, f in self.quantities.items()}
-        self.rows.append([sim.time] + list(values.values()))
+        super().__call__(sim)
         rec = self.recorder
         if rec is None:
             return
-        rec.log_scalars(sim.time, values)
+        rec.log_scalars(sim.time, dict(zip(self.quantities, self.rows[-1][1:])))
         if rec.should_log_frame(sim.time):
             rec.log_particles(sim.time, sim.positions, sim.radii, sim.velocities)
             if self.body is not None:
                 view = sim.body(self.body)
                 rec.log_body_pose(self.body_name, sim.time, view.position, view.rotation)
-
-    def columns(self):
-        data = np.asarray(self.rows, dtype=float).reshape(-1, 1 + len(self.quantities))
-        return {"time_s": data[:, 0], **{k: data[:, i + 1] for i, k in enumerate(self.quantities)}}
 
 
 def make_recorder(cfg, path, duration_s):
