@@ -34,7 +34,9 @@ from . import _numba  # noqa: F401  (sets the threading layer before any kernel 
 from .bodies import RigidBody, disk, wheel
 from .bonds import BondModel
 from .materials import ContactTable, Material, contact_table, rayleigh_timestep
+from .observers import ProgressLine, TimeSeriesProbe
 from .simulation import BodyView, HealthError, Simulation
 
 __all__ = ["Material", "ContactTable", "contact_table", "rayleigh_timestep", "BondModel",
-           "RigidBody", "disk", "wheel", "Simulation", "BodyView", "HealthError"]
+           "RigidBody", "disk", "wheel", "Simulation", "BodyView", "HealthError", "ProgressLine",
+           "TimeSeriesProbe"]
