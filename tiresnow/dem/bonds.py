@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._numba import FASTMATH, njit
-from .contact import rotate_into_plane
+from .contact import rotate_into_plane, surface_velocity
 
 __all__ = ["BondModel", "find_bond_pairs", "make_bonds"]
 
@@ -182,12 +182,8 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     if inv_mass[i] + inv_mass[j] == 0.0:
         return 0
     # relative velocity of j's surface w.r.t. i's at the bond centre
-    vix = vel[i, 0] + omega[i, 1] * li * nz - omega[i, 2] * li * ny
-    viy = vel[i, 1] + omega[i, 2] * li * nx - omega[i, 0] * li * nz
-    viz = vel[i, 2] + omega[i, 0] * li * ny - omega[i, 1] * li * nx
-    vjx = vel[j, 0] - (omega[j, 1] * lj * nz - omega[j, 2] * lj * ny)
-    vjy = vel[j, 1] - (omega[j, 2] * lj * nx - omega[j, 0] * lj * nz)
-    vjz = vel[j, 2] - (omega[j, 0] * lj * ny - omega[j, 1] * lj * nx)
+    vix, viy, viz = surface_velocity(vel, omega, i, li, nx, ny, nz)
+    vjx, vjy, vjz = surface_velocity(vel, omega, j, -lj, nx, ny, nz)
     vx = vjx - vix
     vy = vjy - viy
     vz = vjz - viz

@@ -58,6 +58,28 @@ _SQRT_5_6 = math.sqrt(5.0 / 6.0)
 
 
 @njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
+def surface_velocity(vel, omega, i, lever, nx, ny, nz):
+    """Velocity [m/s] of the point of sphere i at ``lever`` [m] along the unit n from its centre:
+    v_i + w_i x (lever n)."""
+    return (vel[i, 0] + (omega[i, 1] * nz - omega[i, 2] * ny) * lever,
+            vel[i, 1] + (omega[i, 2] * nx - omega[i, 0] * nz) * lever,
+            vel[i, 2] + (omega[i, 0] * ny - omega[i, 1] * nx) * lever)
+
+
+@njit(inline="always", cache=True)
+def forget_history(hist, rhist, k, rolling_model):
+    """Zero contact k's tangential (and EPSD rolling) history once it has opened."""
+    if hist[k, 0] != 0.0 or hist[k, 1] != 0.0 or hist[k, 2] != 0.0:
+        hist[k, 0] = 0.0
+        hist[k, 1] = 0.0
+        hist[k, 2] = 0.0
+    if rolling_model == ROLLING_EPSD:
+        rhist[k, 0] = 0.0
+        rhist[k, 1] = 0.0
+        rhist[k, 2] = 0.0
+
+
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
 def rotate_into_plane(x, y, z, nx, ny, nz):
     """Project (x, y, z) onto the plane normal to the unit n and rescale it to its old length:
     how a stored tangential displacement, force or moment follows a contact that rotates."""

@@ -16,7 +16,7 @@ import numpy as np
 
 from ._numba import FASTMATH, njit, prange
 from .bonds import bond_force
-from .contact import contact_law, sphere_overlap_area, wall_overlap_area
+from .contact import contact_law, forget_history, sphere_overlap_area, surface_velocity, wall_overlap_area
 from .geometry import plane_distance, rounded_cylinder_distance
 
 WALL_FIELDS = 12
@@ -72,14 +72,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 rs = ri + rj
                 d2 = dx * dx + dy * dy + dz * dz
                 if d2 >= rs * rs:
-                    if hist[k, 0] != 0.0 or hist[k, 1] != 0.0 or hist[k, 2] != 0.0:
-                        hist[k, 0] = 0.0
-                        hist[k, 1] = 0.0
-                        hist[k, 2] = 0.0
-                    if rolling_model == 2:
-                        rhist[k, 0] = 0.0
-                        rhist[k, 1] = 0.0
-                        rhist[k, 2] = 0.0
+                    forget_history(hist, rhist, k, rolling_model)
                     continue
                 inv_sum = ii + inv_mass[j]
                 if inv_sum == 0.0:
@@ -93,12 +86,8 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 li = ri - 0.5 * delta      # lever arm from i's centre to the contact point
                 lj = rj - 0.5 * delta
                 # surface velocities at the contact point
-                vix = vel[i, 0] + omega[i, 1] * li * nz - omega[i, 2] * li * ny
-                viy = vel[i, 1] + omega[i, 2] * li * nx - omega[i, 0] * li * nz
-                viz = vel[i, 2] + omega[i, 0] * li * ny - omega[i, 1] * li * nx
-                vjx = vel[j, 0] - (omega[j, 1] * lj * nz - omega[j, 2] * lj * ny)
-                vjy = vel[j, 1] - (omega[j, 2] * lj * nx - omega[j, 0] * lj * nz)
-                vjz = vel[j, 2] - (omega[j, 0] * lj * ny - omega[j, 1] * lj * nx)
+                vix, viy, viz = surface_velocity(vel, omega, i, li, nx, ny, nz)
+                vjx, vjy, vjz = surface_velocity(vel, omega, j, -lj, nx, ny, nz)
                 mj = material[j]
                 kc = coh[mi, mj]
                 area = sphere_overlap_area(d, ri, rj) if kc > 0.0 else 0.0
@@ -160,13 +149,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                     wwz = b_omega[b, 2]
                 delta = ri - dist
                 if delta <= 0.0:
-                    whist[k, 0] = 0.0
-                    whist[k, 1] = 0.0
-                    whist[k, 2] = 0.0
-                    if rolling_model == 2:
-                        wrhist[k, 0] = 0.0
-                        wrhist[k, 1] = 0.0
-                        wrhist[k, 2] = 0.0
+                    forget_history(whist, wrhist, k, rolling_model)
                     continue
                 li = ri - 0.5 * delta
                 # contact normal from the sphere into the wall is -u
@@ -188,9 +171,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                     ox = cpx - p_point[w, 0]
                     oy = cpy - p_point[w, 1]
                     oz = cpz - p_point[w, 2]
-                vix = vel[i, 0] + omega[i, 1] * li * nz - omega[i, 2] * li * ny
-                viy = vel[i, 1] + omega[i, 2] * li * nx - omega[i, 0] * li * nz
-                viz = vel[i, 2] + omega[i, 0] * li * ny - omega[i, 1] * li * nx
+                vix, viy, viz = surface_velocity(vel, omega, i, li, nx, ny, nz)
                 kc = coh[mi, mw]
                 area = wall_overlap_area(ri, delta) if kc > 0.0 else 0.0
                 (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(

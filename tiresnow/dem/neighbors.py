@@ -54,6 +54,22 @@ def _bin_particles(pos, cell_size):
     return lo, dims, cstart, members
 
 
+@njit(inline="always", cache=True)
+def _carry_history(i, key, k, old_start, old_ids, old_hist, old_rhist, hist, rhist, copy_rolling):
+    """Copy the history of particle i's old entry for ``key`` (a neighbour or wall id), if it
+    had one, into new entry k."""
+    for ko in range(old_start[i], old_start[i + 1]):
+        if old_ids[ko] == key:
+            hist[k, 0] = old_hist[ko, 0]
+            hist[k, 1] = old_hist[ko, 1]
+            hist[k, 2] = old_hist[ko, 2]
+            if copy_rolling:
+                rhist[k, 0] = old_rhist[ko, 0]
+                rhist[k, 1] = old_rhist[ko, 1]
+                rhist[k, 2] = old_rhist[ko, 2]
+            return
+
+
 @njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
 def build_pair_list(pos, radius, skin, rolling, old_start, old_nbr, old_hist, old_rhist):
     """Half Verlet list (j > i) within r_i + r_j + skin, histories transferred from the old list.
@@ -112,16 +128,8 @@ def _scan(i, pos, radius, skin, lo, dims, cell_size, cstart, members, counts, wr
                             k = offset + m
                             nbr[k] = j
                             if have_old:
-                                for ko in range(old_start[i], old_start[i + 1]):
-                                    if old_nbr[ko] == j:
-                                        hist[k, 0] = old_hist[ko, 0]
-                                        hist[k, 1] = old_hist[ko, 1]
-                                        hist[k, 2] = old_hist[ko, 2]
-                                        if copy_rolling:
-                                            rhist[k, 0] = old_rhist[ko, 0]
-                                            rhist[k, 1] = old_rhist[ko, 1]
-                                            rhist[k, 2] = old_rhist[ko, 2]
-                                        break
+                                _carry_history(i, j, k, old_start, old_nbr, old_hist, old_rhist, hist, rhist,
+                                               copy_rolling)
                         m += 1
     return m
 
@@ -153,16 +161,7 @@ def build_wall_list(pos, radius, skin, body_skin, rolling, p_point, p_normal, b_
             if _wall_near(i, w, pos, radius, skin, body_skin, p_point, p_normal, b_pos, b_axis, b_geom):
                 wid[k] = w
                 if have_old:
-                    for ko in range(old_start[i], old_start[i + 1]):
-                        if old_wid[ko] == w:
-                            hist[k, 0] = old_hist[ko, 0]
-                            hist[k, 1] = old_hist[ko, 1]
-                            hist[k, 2] = old_hist[ko, 2]
-                            if copy_rolling:
-                                rhist[k, 0] = old_rhist[ko, 0]
-                                rhist[k, 1] = old_rhist[ko, 1]
-                                rhist[k, 2] = old_rhist[ko, 2]
-                            break
+                    _carry_history(i, w, k, old_start, old_wid, old_hist, old_rhist, hist, rhist, copy_rolling)
                 k += 1
     return start, wid, hist, rhist
 
