@@ -29,10 +29,8 @@ from pathlib import Path
 import numpy as np
 
 import tiresnow.dem as dem
-from tiresnow.dem.observers import ProgressLine
 
-from . import io
-from .probe import RigProbe, make_recorder
+from .probe import attach_probe, finish_run
 from .snow import PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, materials, plate_symmetric, simulation_options
 
 QUARTER = 4.0  # the simulated quarter disk carries 1/4 of the load
@@ -112,14 +110,9 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
     quantities = {"depth_m": depth, "contact_force_N": force,
                   "velocity_m_s": lambda s: s.body(plate).velocity[2],
                   "load_N": lambda s: load_N * min(1.0, s.time / p["load_ramp_s"])}
-    rec_tmp, rec_final = io.recording_paths(out_dir)
-    recorder = make_recorder(cfg, rec_tmp, p["max_time_s"])
-    probe = RigProbe(quantities, recorder, body=plate, body_name="plate")
-    probe.attach_body_mesh(sim, color=(160, 160, 170))
-    every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
-    sim.add_observer(probe, every=every)
-    if progress:
-        sim.add_observer(ProgressLine(f"plate r={radius_m:g} m F={load_N:g} N"), every=max(every, int(0.05 / sim.dt)))
+    probe, every = attach_probe(sim, cfg, out_dir, quantities, duration_s=p["max_time_s"], body=plate,
+                                body_name="plate", color=(160, 160, 170),
+                                label=f"plate r={radius_m:g} m F={load_N:g} N" if progress else None)
 
     hold = max(1, int(round(p["equilibrium_hold_s"] / (every * sim.dt))))
     equilibrium = False
@@ -148,9 +141,5 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
         "sinking_rate_m_s": float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
                                   max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12)),
     }
-    io.write_csv(out_dir / "timeseries.csv", cols)
-    if recorder is not None:
-        recorder.close()
-        io.finish_recording(rec_tmp, rec_final)
-    io.write_json(out_dir / "summary.json", summary)
+    finish_run(out_dir, probe, cols, summary)
     return summary

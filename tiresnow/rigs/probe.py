@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from tiresnow.dem.observers import TimeSeriesProbe
+from tiresnow.dem.observers import ProgressLine, TimeSeriesProbe
 
+from . import io
 from .meshes import rounded_cylinder_mesh
 from .recording import RunRecorder
 
@@ -51,3 +52,28 @@ def make_recorder(cfg, path, duration_s):
         return None
     interval = max(r["frame_interval_s"], duration_s / 100.0)
     return RunRecorder(path, max_particles=r["max_particles"], frame_interval_s=interval, color_by=r["color_by"])
+
+
+def attach_probe(sim, cfg, out_dir, quantities, *, duration_s, body, body_name, color, label=None):
+    """Register a :class:`RigProbe` on ``sim`` every ``dem.output_interval_s`` (recording into a
+    temporary ``recording.rrd`` of ``out_dir``) and, with a ``label``, a progress line every
+    0.05 s of simulated time. Returns ``(probe, every)``, ``every`` the probe's step interval."""
+    tmp, final = io.recording_paths(out_dir)
+    probe = RigProbe(quantities, make_recorder(cfg, tmp, duration_s), body=body, body_name=body_name)
+    probe.recording_paths = (tmp, final)
+    probe.attach_body_mesh(sim, color=color)
+    every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
+    sim.add_observer(probe, every=every)
+    if label:
+        sim.add_observer(ProgressLine(label), every=max(every, int(0.05 / sim.dt)))
+    return probe, every
+
+
+def finish_run(out_dir, probe, columns, summary):
+    """Write a run's outputs atomically: time series, then the recording under its final name,
+    then ``summary.json`` last (its presence marks a complete run)."""
+    io.write_csv(out_dir / "timeseries.csv", columns)
+    if probe.recorder is not None:
+        probe.recorder.close()
+        io.finish_recording(*probe.recording_paths)
+    io.write_json(out_dir / "summary.json", summary)

@@ -38,11 +38,9 @@ from pathlib import Path
 import numpy as np
 
 import tiresnow.dem as dem
-from tiresnow.dem.observers import ProgressLine
 
-from . import io
 from .measure import detect_steady, rut_height
-from .probe import RigProbe, make_recorder
+from .probe import attach_probe, finish_run
 from .snow import RUBBER, SNOW, STEEL, SYMMETRY, materials, simulation_options, tire_geometry, tire_symmetric
 
 HALF = 2.0  # the simulated half tire carries Fz / 2
@@ -154,15 +152,9 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
         "torque_Nm": lambda s: -share * s.body(tire).contact_torque[1],
         "h1_m": h1,
     }
-    rec_tmp, rec_final = io.recording_paths(out_dir)
-    recorder = make_recorder(cfg, rec_tmp, duration)
-    probe = RigProbe(quantities, recorder, body=tire, body_name="tire")
-    probe.attach_body_mesh(sim, color=(40, 40, 40))
-    every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
-    sim.add_observer(probe, every=every)
-    if progress:
-        sim.add_observer(ProgressLine(f"tire Fz={load_N:g} N s={slip:g} rep={repeat}"),
-                         every=max(every, int(0.05 / sim.dt)))
+    probe, _ = attach_probe(sim, cfg, out_dir, quantities, duration_s=duration, body=tire, body_name="tire",
+                            color=(40, 40, 40),
+                            label=f"tire Fz={load_N:g} N s={slip:g} rep={repeat}" if progress else None)
     sim.run(duration)
 
     cols = probe.columns()
@@ -196,11 +188,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
                     "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
                     "bonds_total": int(len(sim.bonds_broken)), "radius_m": float(r), "width_m": float(b),
                     "seed": int(bed.seed), "surface_m": float(surface)})
-    io.write_csv(out_dir / "timeseries.csv", cols)
-    if recorder is not None:
-        recorder.close()
-        io.finish_recording(rec_tmp, rec_final)
-    io.write_json(out_dir / "summary.json", summary)
+    finish_run(out_dir, probe, cols, summary)
     return summary
 
 
