@@ -228,14 +228,15 @@ def defaults(schema: Mapping | None = None) -> dict:
 
 
 def check_fidelity(cfg: Mapping) -> None:
-    """The rigs' fidelity floors (:func:`tiresnow.rigs.check_fidelity`) as a :class:`ConfigError`
-    on ``snow.particle_radius_m``. Imports the rigs (and the DEM engine) lazily."""
+    """The rigs' fidelity floors and contact-model validity (:func:`tiresnow.rigs.check_fidelity`)
+    as a :class:`ConfigError` on ``snow.particle_radius_m`` (or the cohesion key at fault). Imports the rigs (and the DEM engine) lazily."""
     from tiresnow.rigs import check_fidelity as rig_check
 
     try:
         rig_check(cfg)
     except ValueError as err:
-        raise ConfigError(str(err), "snow.particle_radius_m") from None
+        head = str(err).split(":", 1)[0]
+        raise ConfigError(str(err), head if head.endswith("_J_m3") else "snow.particle_radius_m") from None
 
 
 def config_hash(cfg: Mapping) -> str:

@@ -85,6 +85,18 @@ def test_smoke_config_passes_the_rig_fidelity_floors():
         check_fidelity(load_config(overrides={"snow": {"particle_radius_m": 0.03}}))
 
 
+@pytest.mark.parametrize("override, key", [
+    ({"snow": {"cohesion_energy_density_J_m3": 1e6}}, "snow.cohesion_energy_density_J_m3"),
+    ({"contact": {"snow_steel": {"cohesion_energy_density_J_m3": 1e6}}},
+     "contact.snow_steel.cohesion_energy_density_J_m3")])
+def test_a_cohesion_beyond_the_contact_model_is_refused_naming_its_key(override, key):
+    from tiresnow.config import check_fidelity
+
+    with pytest.raises(ConfigError, match=rf"^{key}: .*keep it <= .* J/m\^3") as info:
+        check_fidelity(load_config(overrides=override))
+    assert info.value.path == key
+
+
 BAD = [
     ({"snow": {"particle_radius_m": -0.001}}, "snow.particle_radius_m", "0.0005 < value <= 0.05"),
     ({"snow": {"poisson_ratio": 0.5}}, "snow.poisson_ratio", "0 <= value < 0.5"),

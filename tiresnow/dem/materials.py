@@ -21,6 +21,16 @@ coefficient e (Tsuji et al. 1992; EDEM and LIGGGHTS ``hertz``):
 For the Hertz spring with the dashpot 2 sqrt(5/6) beta sqrt(S_n m*) this reproduces e exactly
 (the normal force is not clipped at zero, as in LIGGGHTS without ``limitForce``); see
 ``tests/dem/test_contact_normal.py``.
+
+Validity of the SJKR cohesion (a measured limit): cohesion alone pulls a contact to the
+overlap where the Hertz force balances k A, A ~ 2 pi R* delta (spheres and planes alike):
+
+    delta_c / R* = (3 pi k / (2 E*))^2
+
+Hertz holds for small overlaps; :func:`contact_table` refuses pairs with delta_c / R* above
+``MAX_COHESIVE_OVERLAP`` = 0.05. Measured (E = 10 MPa grains, E* = 5.5 MPa): k = 2e5 J/m^3
+(delta_c/R* = 0.03) settles a bed; k = 1e6 J/m^3 (0.74) squashes grains into each other and into
+the walls and the bed never comes to rest (rms speed 0.1-1.4 m/s).
 """
 
 from __future__ import annotations
@@ -30,7 +40,17 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-__all__ = ["Material", "ContactTable", "contact_table", "rayleigh_timestep"]
+__all__ = ["Material", "ContactTable", "contact_table", "rayleigh_timestep", "cohesive_overlap",
+           "MAX_COHESIVE_OVERLAP"]
+
+MAX_COHESIVE_OVERLAP = 0.05  # delta_c / R* allowed for the SJKR cohesion (module docstring)
+
+
+def cohesive_overlap(k, e_eff):
+    """Overlap ratio delta_c / R* = (3 pi k / (2 E*))^2 [-] at which the SJKR attraction k A
+    (A = 2 pi R* delta) balances the Hertz force 4/3 E* sqrt(R*) delta^1.5, for k [J/m^3] and
+    E* [Pa]."""
+    return (3.0 * math.pi * k / (2.0 * e_eff)) ** 2
 
 
 @dataclass(frozen=True)
@@ -147,6 +167,13 @@ def contact_table(materials, overrides=None) -> ContactTable:
             mu[i, j] = pair["friction"]
             mur[i, j] = pair["rolling_friction"]
             coh[i, j] = pair["cohesion_energy_density"]
+            ratio = cohesive_overlap(coh[i, j], e_eff[i, j])
+            if ratio > MAX_COHESIVE_OVERLAP:
+                k_max = 2.0 * e_eff[i, j] * math.sqrt(MAX_COHESIVE_OVERLAP) / (3.0 * math.pi)
+                raise ValueError(
+                    f"cohesion_energy_density={coh[i, j]:g} J/m^3 of the material pair ({i}, {j}) pulls a contact "
+                    f"to an overlap of {ratio:.2g} R* on its own, beyond the SJKR/Hertz validity of "
+                    f"{MAX_COHESIVE_OVERLAP:g} R*: keep it <= {k_max:.3g} J/m^3 (E* = {e_eff[i, j]:.3g} Pa)")
     return ContactTable(e_eff, g_eff, beta, mu, mur, coh)
 
 

@@ -69,6 +69,26 @@ def materials(cfg):
     return [snow, rubber, steel, mirror], interactions
 
 
+_PAIR_KEYS = {(SNOW, SNOW): "snow.cohesion_energy_density_J_m3",
+              (SNOW, RUBBER): "contact.snow_rubber.cohesion_energy_density_J_m3",
+              (SNOW, STEEL): "contact.snow_steel.cohesion_energy_density_J_m3"}
+
+
+def check_contacts(cfg):
+    """Raise ``ValueError`` naming the config key when a contact pair is outside the contact
+    model's validity (:func:`tiresnow.dem.materials.contact_table`: SJKR cohesion so strong that
+    it alone squashes a contact)."""
+    from tiresnow.dem.materials import contact_table
+
+    mats, inter = materials(cfg)
+    for pair, key in _PAIR_KEYS.items():
+        try:
+            contact_table([mats[pair[0]], mats[pair[1]]] if pair[0] != pair[1] else [mats[pair[0]]],
+                          {(0, 1): inter[pair]} if pair in inter else None)
+        except ValueError as err:
+            raise ValueError(f"{key}: {err}") from None
+
+
 def simulation_options(cfg):
     """Keyword arguments shared by every rig's :class:`~tiresnow.dem.Simulation`."""
     d = cfg["dem"]
@@ -85,7 +105,9 @@ def tire_geometry(cfg):
 
 
 def check_fidelity(cfg, which=("plate", "tire")):
-    """Raise ``ValueError`` naming the floor when the grains are too coarse for the rigs."""
+    """Raise ``ValueError`` naming the floor when the grains are too coarse for the rigs (and
+    naming the key when a contact pair is invalid, :func:`check_contacts`)."""
+    check_contacts(cfg)
     d = 2.0 * cfg["snow"]["particle_radius_m"]
     checks = []
     if "plate" in which:
