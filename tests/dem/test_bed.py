@@ -68,3 +68,8 @@ def test_disk_under_dead_load_comes_to_rest_with_contact_force_balancing_it(bed)
     assert view.contact_force[2] == pytest.approx(load, rel=0.01)
     # normal and tangential parts add up to the total
     np.testing.assert_allclose(view.normal_force + view.tangential_force, view.contact_force, atol=1e-9)
+
+
+def test_a_bed_still_moving_is_refused_rather_than_returned_as_settled():
+    with pytest.raises(ValueError, match="did not come to rest within max_settle_time=0.02 s"):
+        pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, seed=7, n_chunks=2, max_settle_time=0.02)

@@ -137,7 +137,8 @@ def _cell_order(pos, cell):
 
 
 def _settle(sim, settle_speed, max_time, chunk=0.01, progress=None):
-    """Run until the rms speed is below ``settle_speed`` [m/s] (or ``max_time``); returns time run."""
+    """Run until the rms speed is below ``settle_speed`` [m/s] (or ``max_time``); returns
+    ``(time run [s], final rms speed [m/s])``."""
     t0 = sim.time
     n = sim.n_particles
     while sim.time - t0 < max_time:
@@ -147,7 +148,7 @@ def _settle(sim, settle_speed, max_time, chunk=0.01, progress=None):
             progress(f"settling t={sim.time - t0:.3f} s  v_rms={vrms:.2e} m/s  N={n}")
         if vrms < settle_speed:
             break
-    return sim.time - t0
+    return sim.time - t0, vrms
 
 
 def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, seed=0,
@@ -205,14 +206,19 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
         return sim
 
     sim = new_sim(pos, radii)
-    t_settle = _settle(sim, settle_speed, max_settle_time, progress=progress)
+    t_settle, _ = _settle(sim, settle_speed, max_settle_time, progress=progress)
     keep = sim.positions[:, 2] + sim.radii <= height
     if keep.sum() == 0 or (sim.positions[:, 2] + sim.radii).max() < height:
         raise ValueError(f"pack_bed: the settled bed is lower than height={height} m; raise fill_ratio")
     pos, radii = sim.positions[keep], sim.radii[keep]
     order = _cell_order(pos, 2 * rmax)
     sim = new_sim(pos[order], radii[order])
-    t_settle += _settle(sim, settle_speed, max_settle_time, progress=progress)
+    t_rest, vrms = _settle(sim, settle_speed, max_settle_time, progress=progress)
+    t_settle += t_rest
+    if not vrms < settle_speed:  # never hand on a bed that is still moving as if it were settled
+        raise ValueError(f"pack_bed: the bed did not come to rest within max_settle_time={max_settle_time} s "
+                         f"(rms speed {vrms:.2g} m/s, settle_speed={settle_speed} m/s); a strong cohesion "
+                         f"(here {material.cohesion_energy_density:g} J/m^3) can keep it moving")
     pairs = np.zeros((0, 2), dtype=np.int64)
     if bond_model is not None:
         sim.add_bonds(bond_model)
