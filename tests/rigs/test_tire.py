@@ -68,3 +68,22 @@ def test_bad_tire_arguments_are_refused(cfg, bed, tmp_path):
         run_tire_test(long_cfg, bed, 3000.0, 0.1, 0, tmp_path)
     r, b = tire_geometry(cfg)
     assert r == pytest.approx(0.31595) and b == pytest.approx(0.205)
+
+
+def test_rut_height_is_the_rut_floor_not_a_stray_grain_or_the_rut_edges():
+    """Grains on a lattice: a flat rut floor (tops at 0.05 m) over the track |y| < 0.08 m, raised
+    edges (0.09 m) outside it, a line of grains thrown up on the floor (0.2 m) along the track's
+    centre; tire centre at x = 0.5, R = 0.3 m, so the window is 0.2 < x < 0.38. (The highest grain
+    per slice across the track, the first measurement, read the thrown-up line.)"""
+    from tiresnow.rigs.measure import rut_height
+
+    r = 0.005
+    x, y = np.meshgrid(np.arange(0.0, 0.6, 2 * r), np.arange(-0.12, 0.12, 2 * r), indexing="ij")
+    x, y = x.ravel(), y.ravel()
+    top = np.where(np.abs(y) < 0.08, 0.05, 0.09)
+    pos = np.stack([x, y, top - r], axis=1)
+    stray = np.stack([np.arange(0.2, 0.4, 0.01), np.zeros(20), np.full(20, 0.2 - r)], axis=1)
+    pos = np.concatenate([pos, stray])
+    radii = np.full(len(pos), r)
+    assert rut_height(pos, radii, 0.5, 0.3, 0.08, 4 * r) == pytest.approx(0.05)
+    assert math.isnan(rut_height(pos, radii, 2.0, 0.3, 0.08, 4 * r))  # nothing behind the tire

@@ -6,18 +6,22 @@ import numpy as np
 
 
 def rut_height(positions, radii, x_center, radius, track_half_width, bin_width):
-    """Height [m] of the snow surface behind a tire: the median over x-bins of the highest grain
-    top, in the window x in [x_c - R, x_c - 0.4 R] and |y| < track half-width (y = 0 is the
-    tire's mid-plane). Behind 0.4 R the tire's own surface is more than 0.083 R above its lowest
-    point, so the window sees the free (compacted or rebounded) rut surface. NaN if empty."""
+    """Height [m] of the snow surface behind a tire: the median, over square columns
+    ``bin_width`` wide, of the highest grain top in each column, in the window
+    x in [x_c - R, x_c - 0.4 R] and |y| < ``track_half_width`` (y = 0 is the tire's mid-plane).
+    Behind 0.4 R the tire's own surface is more than 0.083 R above its lowest point, so the
+    window sees the free (compacted or rebounded) rut surface; the median over columns keeps a
+    single grain thrown up on the rut (or the rut's raised edges) from setting it. NaN if empty."""
     x, y = positions[:, 0], positions[:, 1]
     sel = (x > x_center - radius) & (x < x_center - 0.4 * radius) & (np.abs(y) < track_half_width)
     if not sel.any():
         return float("nan")
     top = positions[sel, 2] + radii[sel]
-    bins = np.floor((x[sel] - (x_center - radius)) / bin_width).astype(np.int64)
-    highest = np.full(bins.max() + 1, -np.inf)
-    np.maximum.at(highest, bins, top)
+    i = np.floor((x[sel] - (x_center - radius)) / bin_width).astype(np.int64)
+    j = np.floor((y[sel] + track_half_width) / bin_width).astype(np.int64)
+    key = i * (int(j.max()) + 1) + j
+    highest = np.full(int(key.max()) + 1, -np.inf)
+    np.maximum.at(highest, key, top)
     return float(np.median(highest[np.isfinite(highest)]))
 
 

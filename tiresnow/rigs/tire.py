@@ -129,6 +129,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     r, b = tire_geometry(cfg)
     surface = bed.surface_height
     grain = cfg["snow"]["particle_radius_m"]
+    track = 0.5 * b - t["shoulder_radius_m"]  # the flat tread's half-width: the rut's floor, not its edges
     duration = t["drop_time_s"] + RAMP_S + t["travel_m"] / t["speed_m_s"]
 
     def low(s):
@@ -136,7 +137,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
 
     def h1(s):
         p = s.positions - (0.0, y0, 0.0)  # y measured from the tire's mid-plane
-        rut = rut_height(p, s.radii, s.body(tire).position[0], r, 0.5 * b, 4 * grain)
+        rut = rut_height(p, s.radii, s.body(tire).position[0], r, track, 4 * grain)
         h0 = surface - low(s)
         if not (math.isfinite(rut) and h0 > 0):
             return float("nan")
