@@ -66,7 +66,7 @@ tire_test:                        # tire driven over the snow bed (paper §2.3.2
   tire_mass_kg: 20.0
   symmetry: none                  # none | half (mirror wall biases the sinkage: README "Domain")
   damping_N_s_m: 3000.0            # vertical damper on the tire (force -c v_z)
-  drop_time_s: 0.15               # settle under the dead load before driving
+  drop_time_s: 0.1                # settle under the dead load before driving (at rest after 0.06 s, measured)
   travel_m: 0.45                  # distance driven (steady window detected inside it)
   steady_window_s: 0.1
   seed: 100

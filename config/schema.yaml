@@ -373,11 +373,11 @@ properties:
         maximum: 1.0e+6
         default: 3000.0
       drop_time_s:
-        description: "Settling time under the dead load before driving [s]."
+        description: "Settling time under the dead load before driving [s] (the default bed is at rest 0.06 s after the drop at 3 and 5 kN, measured)."
         type: number
         minimum: 0.0
         maximum: 10.0
-        default: 0.15
+        default: 0.1
       travel_m:
         description: "Distance driven [m]; the steady window is detected inside it."
         type: number
