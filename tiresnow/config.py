@@ -229,7 +229,8 @@ def defaults(schema: Mapping | None = None) -> dict:
 
 def check_fidelity(cfg: Mapping) -> None:
     """The rigs' fidelity floors and contact-model validity (:func:`tiresnow.rigs.check_fidelity`)
-    as a :class:`ConfigError` on ``snow.particle_radius_m`` (or the cohesion key at fault). Imports the rigs (and the DEM engine) lazily."""
+    as a :class:`ConfigError` on ``snow.particle_radius_m`` (or on the cohesion key at fault).
+    Imports the rigs (and the DEM engine) lazily."""
     from tiresnow.rigs import check_fidelity as rig_check
 
     try:

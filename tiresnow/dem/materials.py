@@ -30,7 +30,7 @@ overlap where the Hertz force balances k A, A ~ 2 pi R* delta (spheres and plane
 Hertz holds for small overlaps; :func:`contact_table` refuses pairs with delta_c / R* above
 ``MAX_COHESIVE_OVERLAP`` = 0.05. Measured (E = 10 MPa grains, E* = 5.5 MPa): k = 2e5 J/m^3
 (delta_c/R* = 0.03) settles a bed; k = 1e6 J/m^3 (0.74) squashes grains into each other and into
-the walls and the bed never comes to rest (rms speed 0.1-1.4 m/s).
+the walls, and beds never came to rest (rms grain speeds 0.06-2.5 m/s; settled: < 0.002 m/s).
 """
 
 from __future__ import annotations
