@@ -41,7 +41,7 @@ def job_counts(text: str) -> dict:
 
 
 def test_dry_run_default_config_is_the_papers_design():
-    proc = snakemake("-n", "--cores", "2", "--quiet", "rules")
+    proc = snakemake("-n", "--forceall", "--cores", "2", "--quiet", "rules")  # whatever results/ holds
     counts = job_counts(proc.stdout + proc.stderr)
     assert counts["tire_run"] == 3 * 5 * 15
     assert counts["plate_run"] == 3 * 5 + 1  # + the deep-bed control
