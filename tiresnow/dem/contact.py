@@ -38,6 +38,27 @@ Rolling resistance on the relative rolling velocity w_r = w_rel - (w_rel . n) n:
             reduced moment of inertia; eta_r = 0 is LIGGGHTS epsd2, eta_r > 0 its epsd)
   It has an elastic branch and so a true static state (CDT jitters at rest).
 
+Plastic yield and pressure sintering (optional, off when p_y = 0; after Thornton 1997 and the
+EDEM "EEPA" idea that a crushed contact keeps its flat and glues it). Each contact keeps a plastic
+overlap delta_p (>= 0, only grows while the contact lasts) and the Hertz spring acts on the elastic
+part delta_e = max(delta - delta_p, 0):
+
+    F_H = 4/3 E* sqrt(R*) delta_e^(3/2)
+    F_H <= F_y = pi p_y R* delta          (mean pressure on the contact area pi R* delta <= p_y)
+
+Loading past the envelope moves delta_p so that F_H = F_y (delta_e = (3 F_y / (4 E* sqrt R*))^(2/3));
+Hertz meets the envelope at delta_y = R* (3 pi p_y / (4 E*))^2, where the plastic slope pi p_y R*
+is 2/3 of Hertz's, so the time step is unchanged. Unloading is elastic (Hertz on delta_e), so a
+crushed contact keeps a permanent indentation and returns only the elastic energy
+8/15 E* sqrt(R*) delta_e^(5/2). The crushed flat sinters into a neck of strength sigma_s:
+
+    F_s = sigma_s pi R* min(delta, delta_p)        (attraction; 0 once the grains part)
+
+which needs sigma_s < p_y (else the neck alone would crush the contact further; checked in
+:func:`tiresnow.dem.materials.contact_table`). The normal dashpot uses S_n = 2 E* sqrt(R* delta_e);
+the tangential stiffness and the rolling spring use the geometric contact radius sqrt(R* delta),
+which for p_y = 0 is Hertz's. Tests: ``tests/dem/test_plastic.py``.
+
 Cohesion, simplified JKR (LIGGGHTS ``cohesion sjkr``):
 
     F_c = k A,   A = pi a^2 the area of the overlap circle,   k [J/m^3]
@@ -66,13 +87,18 @@ def surface_velocity(vel, omega, i, lever, nx, ny, nz):
             vel[i, 2] + (omega[i, 0] * ny - omega[i, 1] * nx) * lever)
 
 
+HIST_WIDTH = 4  # per-contact history: tangential displacement (3) [m], plastic overlap [m]
+
+
 @njit(inline="always", cache=True)
 def forget_history(hist, rhist, k, rolling_model):
-    """Zero contact k's tangential (and EPSD rolling) history once it has opened."""
-    if hist[k, 0] != 0.0 or hist[k, 1] != 0.0 or hist[k, 2] != 0.0:
+    """Zero contact k's tangential (and EPSD rolling) history and plastic overlap once it has
+    opened."""
+    if hist[k, 0] != 0.0 or hist[k, 1] != 0.0 or hist[k, 2] != 0.0 or hist[k, 3] != 0.0:
         hist[k, 0] = 0.0
         hist[k, 1] = 0.0
         hist[k, 2] = 0.0
+        hist[k, 3] = 0.0
     if rolling_model == ROLLING_EPSD:
         rhist[k, 0] = 0.0
         rhist[k, 1] = 0.0
@@ -98,7 +124,7 @@ def rotate_into_plane(x, y, z, nx, ny, nz):
 
 
 @njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
-def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k_coh, area,
+def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k_coh, area, p_y, sig_s,
                 vx, vy, vz, wx, wy, wz, dt, hist, rhist, k, rolling_model, i_eff, eta_r):
     """Force and rolling torque on body i for one contact (see module docstring).
 
@@ -108,10 +134,13 @@ def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k
         r_eff, m_eff: R* [m], m* [kg].
         e_eff, g_eff, beta, mu, mu_r, k_coh: pair properties (see ``ContactTable``).
         area: contact area for cohesion [m^2].
+        p_y: yield pressure [Pa] (0: elastic, no plastic overlap); sig_s: sintered-neck strength
+            [Pa] (acts only on a plastic overlap).
         vx, vy, vz: relative surface velocity v_j(c) - v_i(c) [m/s].
         wx, wy, wz: relative angular velocity w_i - w_j [rad/s].
         dt: time step [s].
-        hist: (K, 3) tangential displacement history [m]; row ``k`` is updated in place.
+        hist: (K, 4) tangential displacement [m] and plastic overlap delta_p [m]; row ``k`` is
+            updated in place.
         rhist: (K, 3) rolling torque history [N m] (EPSD only); row ``k`` updated in place.
         rolling_model: ROLLING_NONE, ROLLING_CDT or ROLLING_EPSD.
         i_eff: reduced moment of inertia I* [kg m^2] (EPSD dashpot).
@@ -121,11 +150,24 @@ def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k
         (fn_x, fn_y, fn_z, ft_x, ft_y, ft_z, mr_x, mr_y, mr_z): the normal-force part, the
         tangential-force part (both on i) and the rolling torque on i.
     """
-    sq = math.sqrt(r_eff * delta)
-    sn = 2.0 * e_eff * sq
+    sq = math.sqrt(r_eff * delta)   # geometric contact radius
     vn = vx * nx + vy * ny + vz * nz
-    fn_rep = 4.0 / 3.0 * e_eff * sq * delta + 2.0 * _SQRT_5_6 * beta * math.sqrt(sn * m_eff) * vn
-    fn = fn_rep - k_coh * area
+    if p_y > 0.0:
+        dp = hist[k, 3]
+        de = delta - dp if delta > dp else 0.0
+        sqe = math.sqrt(r_eff * de)
+        fh = 4.0 / 3.0 * e_eff * sqe * de
+        fy = math.pi * p_y * r_eff * delta
+        if fh > fy:  # plastic flow: put the elastic overlap back on the envelope
+            de = (0.75 * fy / (e_eff * math.sqrt(r_eff))) ** (2.0 / 3.0)
+            hist[k, 3] = delta - de
+            sqe = math.sqrt(r_eff * de)
+            fh = fy
+        fn_rep = fh + 2.0 * _SQRT_5_6 * beta * math.sqrt(2.0 * e_eff * sqe * m_eff) * vn
+        fn = fn_rep - k_coh * area - sig_s * math.pi * r_eff * min(delta, hist[k, 3])
+    else:
+        fn_rep = 4.0 / 3.0 * e_eff * sq * delta + 2.0 * _SQRT_5_6 * beta * math.sqrt(2.0 * e_eff * sq * m_eff) * vn
+        fn = fn_rep - k_coh * area
     afn = abs(fn_rep)
 
     # tangential spring: rotate the stored displacement into the current tangent plane

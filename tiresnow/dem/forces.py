@@ -29,7 +29,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                    p_point, p_normal, p_mat,
                    b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
                    bonds_ij, bonds_par, bonds_state, bonds_broken,
-                   e_eff, g_eff, beta, mu, mu_r, coh,
+                   e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
                    rolling_model, eta_r, dt, f_buf, t_buf, wall_buf):
     """Add every contact and bond force to the per-chunk buffers (see module docstring).
 
@@ -38,7 +38,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
     Shapes: ``pos, vel, omega`` (N, 3); ``radius, mass, inv_mass`` (N,) (inv_mass 0: fixed);
     ``material`` (N,) int;
     ``start`` (N+1,) CSR offsets of the half neighbour list ``nbr`` (j > i) with histories
-    ``hist, rhist`` (K, 3); ``wstart, wid, whist, wrhist`` the same for wall contacts (wall id
+    ``hist`` (K, 4), ``rhist`` (K, 3); ``wstart, wid, whist, wrhist`` the same for wall contacts (wall id
     < P: plane, else body id + P); ``b_geom`` (B, 3) = radius, half-width, edge radius;
     bonds as in :mod:`tiresnow.dem.bonds`; ``f_buf, t_buf`` (nt, N, 3); ``wall_buf`` (nt, P + B, 12).
     Returns the number of bonds broken during this call.
@@ -94,6 +94,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
                     nx, ny, nz, delta, ri * rj / rs, 1.0 / inv_sum,
                     e_eff[mi, mj], g_eff[mi, mj], beta[mi, mj], mu[mi, mj], mu_r[mi, mj], kc, area,
+                    yield_p[mi, mj], sinter[mi, mj],
                     vjx - vix, vjy - viy, vjz - viz,
                     omega[i, 0] - omega[j, 0], omega[i, 1] - omega[j, 1], omega[i, 2] - omega[j, 2],
                     dt, hist, rhist, k, rolling_model, 1.0 / (inv_inertia[i] + inv_inertia[j]), eta_r)
@@ -177,6 +178,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
                     nx, ny, nz, delta, ri, mass[i],
                     e_eff[mi, mw], g_eff[mi, mw], beta[mi, mw], mu[mi, mw], mu_r[mi, mw], kc, area,
+                    yield_p[mi, mw], sinter[mi, mw],
                     wvx - vix, wvy - viy, wvz - viz,
                     omega[i, 0] - wwx, omega[i, 1] - wwy, omega[i, 2] - wwz,
                     dt, whist, wrhist, k, rolling_model, 0.4 * mass[i] * ri * ri, eta_r)

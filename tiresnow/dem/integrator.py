@@ -191,7 +191,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
             b_pos, b_rot, b_axis, b_vel, b_omega, b_geom, b_mat, b_inv_mass, b_inv_inertia, b_free,
             b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, b_pos_build, b_axis_build,
             bonds_ij, bonds_par, bonds_state, bonds_broken,
-            e_eff, g_eff, beta, mu, mu_r, coh,
+            e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
             f_buf, t_buf, wall_buf, wall_out, ext_force,
             domain_lo, domain_hi, v_max, counters):
     """Run ``nsteps`` velocity-Verlet steps from time ``t0`` (see module docstring).
@@ -227,7 +227,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                                              p_point, p_normal, p_mat,
                                              b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
                                              bonds_ij, bonds_par, bonds_state, bonds_broken,
-                                             e_eff, g_eff, beta, mu, mu_r, coh,
+                                             e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
                                              rolling_model, eta_r, dt, f_buf, t_buf, wall_buf)
         nbad = _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force,
                                   torque, inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad)

@@ -11,7 +11,9 @@ Mixing rules (Hertz–Mindlin as in EDEM and LIGGGHTS ``model hertz``/``tangenti
 
 Restitution, sliding and rolling friction and cohesion energy density are pair properties in
 EDEM/LIGGGHTS; where no pair value is given (``overrides``) the geometric mean of the two
-materials' values is used.
+materials' values is used. So is the sintered-neck strength (a pair with a non-sintering material,
+strength 0, never sinters). The yield pressure of a pair is that of the softer material: the
+smaller of the two non-zero values (0, elastic, when neither yields).
 
 The damping ratio used by the normal and tangential dashpots follows from the restitution
 coefficient e (Tsuji et al. 1992; EDEM and LIGGGHTS ``hertz``):
@@ -67,6 +69,10 @@ class Material:
             arm is mu_r R*).
         cohesion_energy_density: SJKR cohesion k [J/m^3 = N/m^2], >= 0; the attraction is k times
             the contact area.
+        yield_pressure: mean contact pressure p_y at which a contact yields plastically [Pa],
+            >= 0 (0: elastic; :mod:`tiresnow.dem.contact`).
+        sinter_strength: strength sigma_s of the neck a yielded contact sinters into [Pa],
+            >= 0 and < yield_pressure (0: no neck).
     """
 
     young_modulus: float = 1e8
@@ -76,6 +82,8 @@ class Material:
     friction: float = 0.5
     rolling_friction: float = 0.1
     cohesion_energy_density: float = 0.0
+    yield_pressure: float = 0.0
+    sinter_strength: float = 0.0
 
     def __post_init__(self):
         checks = {
@@ -86,6 +94,9 @@ class Material:
             "friction": (self.friction >= 0, ">= 0"),
             "rolling_friction": (self.rolling_friction >= 0, ">= 0"),
             "cohesion_energy_density": (self.cohesion_energy_density >= 0, ">= 0"),
+            "yield_pressure": (self.yield_pressure >= 0, ">= 0"),
+            "sinter_strength": (self.sinter_strength == 0 or 0 < self.sinter_strength < self.yield_pressure,
+                                f"0, or in (0, yield_pressure={self.yield_pressure:g}) Pa"),
         }
         for f in fields(self):
             value = getattr(self, f.name)
@@ -112,6 +123,8 @@ class ContactTable:
         friction: sliding friction mu [-].
         rolling_friction: rolling friction mu_r [-].
         cohesion: SJKR cohesion energy density k [J/m^3].
+        yield_pressure: plastic yield pressure p_y [Pa] (0: elastic).
+        sinter_strength: sintered-neck strength sigma_s [Pa].
     """
 
     e_eff: np.ndarray
@@ -120,9 +133,12 @@ class ContactTable:
     friction: np.ndarray
     rolling_friction: np.ndarray
     cohesion: np.ndarray
+    yield_pressure: np.ndarray
+    sinter_strength: np.ndarray
 
 
-_PAIR_KEYS = ("restitution", "friction", "rolling_friction", "cohesion_energy_density")
+_PAIR_KEYS = ("restitution", "friction", "rolling_friction", "cohesion_energy_density", "sinter_strength")
+_OVERRIDE_KEYS = _PAIR_KEYS + ("yield_pressure",)
 
 
 def damping_ratio(restitution: float) -> float:
@@ -140,18 +156,18 @@ def contact_table(materials, overrides=None) -> ContactTable:
         materials: sequence of :class:`Material`.
         overrides: optional ``{(i, j): {"friction": ..., "restitution": ..., ...}}`` giving pair
             values (symmetric) for any of ``restitution``, ``friction``, ``rolling_friction``,
-            ``cohesion_energy_density``.
+            ``cohesion_energy_density``, ``yield_pressure``, ``sinter_strength``.
     """
     m = len(materials)
     if m == 0:
         raise ValueError("materials: need at least one Material")
     shape = (m, m)
-    e_eff, g_eff, beta, mu, mur, coh = (np.zeros(shape) for _ in range(6))
+    e_eff, g_eff, beta, mu, mur, coh, yld, sint = (np.zeros(shape) for _ in range(8))
     overrides = overrides or {}
     for (a, b), vals in overrides.items():
         for key in vals:
-            if key not in _PAIR_KEYS:
-                raise ValueError(f"overrides[{a},{b}]: unknown key {key!r}; allowed {_PAIR_KEYS}")
+            if key not in _OVERRIDE_KEYS:
+                raise ValueError(f"overrides[{a},{b}]: unknown key {key!r}; allowed {_OVERRIDE_KEYS}")
     for i, mi in enumerate(materials):
         for j, mj in enumerate(materials):
             e_eff[i, j] = 1.0 / ((1 - mi.poisson_ratio**2) / mi.young_modulus
@@ -159,14 +175,16 @@ def contact_table(materials, overrides=None) -> ContactTable:
             g_eff[i, j] = 1.0 / (2 * (2 - mi.poisson_ratio) * (1 + mi.poisson_ratio) / mi.young_modulus
                                  + 2 * (2 - mj.poisson_ratio) * (1 + mj.poisson_ratio) / mj.young_modulus)
             pair = {k: math.sqrt(getattr(mi, k) * getattr(mj, k)) for k in _PAIR_KEYS}
+            yielding = [p for p in (mi.yield_pressure, mj.yield_pressure) if p > 0]
+            pair["yield_pressure"] = min(yielding) if yielding else 0.0
             pair.update(overrides.get((i, j), overrides.get((j, i), {})))
-            Material(restitution=pair["restitution"], friction=pair["friction"],
-                     rolling_friction=pair["rolling_friction"],
-                     cohesion_energy_density=pair["cohesion_energy_density"])  # validates
+            Material(**pair)  # validates
             beta[i, j] = damping_ratio(pair["restitution"])
             mu[i, j] = pair["friction"]
             mur[i, j] = pair["rolling_friction"]
             coh[i, j] = pair["cohesion_energy_density"]
+            yld[i, j] = pair["yield_pressure"]
+            sint[i, j] = pair["sinter_strength"]
             ratio = cohesive_overlap(coh[i, j], e_eff[i, j])
             if ratio > MAX_COHESIVE_OVERLAP:
                 k_max = 2.0 * e_eff[i, j] * math.sqrt(MAX_COHESIVE_OVERLAP) / (3.0 * math.pi)
@@ -174,7 +192,7 @@ def contact_table(materials, overrides=None) -> ContactTable:
                     f"cohesion_energy_density={coh[i, j]:g} J/m^3 of the material pair ({i}, {j}) pulls a contact "
                     f"to an overlap of {ratio:.2g} R* on its own, beyond the SJKR/Hertz validity of "
                     f"{MAX_COHESIVE_OVERLAP:g} R*: keep it <= {k_max:.3g} J/m^3 (E* = {e_eff[i, j]:.3g} Pa)")
-    return ContactTable(e_eff, g_eff, beta, mu, mur, coh)
+    return ContactTable(e_eff, g_eff, beta, mu, mur, coh, yld, sint)
 
 
 def rayleigh_timestep(radius: float, material: Material) -> float:

@@ -13,14 +13,15 @@ Both are valid until a contact could appear that is not listed, i.e. until (see
     max_i |x_i - x_i^build| + max_b s_b > body_skin        (bodies; s_b the largest displacement
                                                            of any point of body b's surface)
 
-At a rebuild the contact history of every pair (tangential displacement, rolling torque) that is
-still listed is copied from the old list into the new one by searching particle i's old row,
-so no contact forgets its history (tested in ``tests/dem/test_neighbors.py``).
+At a rebuild the contact history of every pair (tangential displacement, plastic overlap,
+rolling torque) that is still listed is copied from the old list into the new one by searching
+particle i's old row, so no contact forgets its history (tested in ``tests/dem/test_neighbors.py``).
 """
 
 import numpy as np
 
 from ._numba import FASTMATH, njit, prange
+from .contact import HIST_WIDTH
 from .geometry import plane_distance, rounded_cylinder_distance
 
 
@@ -63,6 +64,7 @@ def _carry_history(i, key, k, old_start, old_ids, old_hist, old_rhist, hist, rhi
             hist[k, 0] = old_hist[ko, 0]
             hist[k, 1] = old_hist[ko, 1]
             hist[k, 2] = old_hist[ko, 2]
+            hist[k, 3] = old_hist[ko, 3]
             if copy_rolling:
                 rhist[k, 0] = old_rhist[ko, 0]
                 rhist[k, 1] = old_rhist[ko, 1]
@@ -89,7 +91,7 @@ def build_pair_list(pos, radius, skin, rolling, old_start, old_nbr, old_hist, ol
     start = np.cumsum(counts)
     total = start[n]
     nbr = np.empty(total, dtype=np.int32)
-    hist = np.zeros((total, 3))
+    hist = np.zeros((total, HIST_WIDTH))
     rhist = np.zeros((total if rolling else 1, 3))
     for i in prange(n):
         _scan(i, pos, radius, skin, lo, dims, cell_size, cstart, members, counts, True, start[i],
@@ -151,7 +153,7 @@ def build_wall_list(pos, radius, skin, body_skin, rolling, p_point, p_normal, b_
     start = np.cumsum(counts)
     total = start[n]
     wid = np.empty(total, dtype=np.int32)
-    hist = np.zeros((total, 3))
+    hist = np.zeros((total, HIST_WIDTH))
     rhist = np.zeros((total if rolling else 1, 3))
     have_old = old_start.shape[0] == n + 1
     copy_rolling = rolling and old_rhist.shape[0] == old_wid.shape[0]
@@ -185,7 +187,7 @@ def _wall_near(i, w, pos, radius, skin, body_skin, p_point, p_normal, b_pos, b_a
 
 def empty_lists():
     """Placeholder 'old' lists ``(start, ids, hist, rhist)`` for a first build (no history)."""
-    return (np.zeros(1, dtype=np.int64), np.zeros(0, dtype=np.int32), np.zeros((0, 3)),
+    return (np.zeros(1, dtype=np.int64), np.zeros(0, dtype=np.int32), np.zeros((0, HIST_WIDTH)),
             np.zeros((0, 3)))
 
 

@@ -384,7 +384,8 @@ class Simulation:
 
     def _table_args(self):
         t = self.table
-        return (t.e_eff, t.g_eff, t.beta, t.friction, t.rolling_friction, t.cohesion)
+        return (t.e_eff, t.g_eff, t.beta, t.friction, t.rolling_friction, t.cohesion, t.yield_pressure,
+                t.sinter_strength)
 
     def _inv(self):
         inv_mass = np.where(self.fixed, 0.0, 1.0 / self.masses)
