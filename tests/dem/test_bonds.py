@@ -1,4 +1,4 @@
-"""Parallel bonds: breakage at the tensile strength, cantilever stiffness of the bond law."""
+"""Parallel bonds: breakage at the tensile and compressive strengths, cantilever stiffness of the bond law."""
 
 import math
 
@@ -43,6 +43,37 @@ def test_bond_breaks_at_its_tensile_strength():
     assert f_at_break == pytest.approx(f_break, rel=0.02)
     # beyond the break the pair flies apart (no cohesion): the bond carries nothing
     assert sim.positions[1, 0] > 2 * R + 1e-4
+
+
+@pytest.mark.parametrize("compressive_strength", [2e4, 0.0])
+def test_bond_crushes_at_its_compressive_strength(compressive_strength):
+    """Push j onto a fixed i across a gap (0.04 R, so the grains never touch): the bond alone
+    carries F = kn A (d0 - d) and crushes at sigma_cc pi rb^2; without a compressive strength
+    (0, the PFC bond) it holds 1.5 times that load."""
+    model = dem.BondModel(young_modulus=5e6, radius_ratio=0.5, tensile_strength=1e9, shear_strength=1e9,
+                          compressive_strength=compressive_strength, damping=0.7)
+    sim = dem.Simulation([SNOW], gravity=(0, 0, 0), rolling_model="none", domain=((-1, -1, -1), (1, 1, 1)))
+    sim.add_spheres([[0, 0, 0], [2.04 * R, 0, 0]], R, fixed=[True, False])
+    assert sim.add_bonds(model) == 1
+    f_crush = 2e4 * math.pi * (0.5 * R) ** 2
+    ramp_time = 0.2
+    history = []
+
+    def ramp(s):
+        intact = s.n_bonds_intact
+        history.append((-s.external_forces[1, 0], intact))
+        s.external_forces[1, 0] = -1.5 * f_crush * min(s.time / ramp_time, 1.0) if intact else 0.0
+
+    sim.add_observer(ramp, every=1)
+    sim.run(ramp_time * 1.1)
+    f_ext = np.array([h[0] for h in history])
+    intact = np.array([h[1] for h in history])
+    if compressive_strength > 0:
+        assert intact[-1] == 0 and sim.bonds_broken_total == 1
+        assert f_ext[np.argmax(intact == 0)] == pytest.approx(f_crush, rel=0.02)
+    else:
+        assert intact.all() and f_ext.max() == pytest.approx(1.5 * f_crush, rel=1e-3)
+        assert sim.positions[1, 0] > 2 * R  # the bond, not a contact, carried it
 
 
 def test_bonded_cantilever_deflects_as_the_bond_law_predicts():

@@ -24,10 +24,14 @@ The bond breaks, irreversibly, when (Potyondy & Cundall 2004, eq. 12)
     sigma = -|F_n|_signed / A + |M_b| rb / I  >=  tensile_strength     (tension positive)
     tau   = |F_s| / A + |M_t| rb / J          >=  shear_strength
 
+or, with a compressive strength (snow's necks crush; 0 = never, the PFC bond), when
+
+    sigma_c = |F_n|_signed / A + |M_b| rb / I  >=  compressive_strength   (compression positive)
+
 Storage (B bonds): ``bonds_ij`` (B, 2) int64; ``bonds_par`` (B, 11) = d0, rb, kn, ks,
 tensile_strength, shear_strength, damping ratio, then the dashpot coefficients c_n, c_s
 [N s/m] and c_b, c_t [N m s] (``2 zeta sqrt(k m*)`` with the pair's reduced mass and moment of
-inertia, fixed at bonding); ``bonds_state`` (B, 9) = F_s, M_t, M_b on j; ``bonds_broken`` (B,)
+inertia, fixed at bonding), then compressive_strength (0: none); ``bonds_state`` (B, 9) = F_s, M_t, M_b on j; ``bonds_broken`` (B,)
 uint8.
 """
 
@@ -43,8 +47,8 @@ from .contact import rotate_into_plane, surface_velocity
 
 __all__ = ["BondModel", "find_bond_pairs", "make_bonds"]
 
-PAR_D0, PAR_RB, PAR_KN, PAR_KS, PAR_SIGMA, PAR_TAU, PAR_ZETA, PAR_CN, PAR_CS, PAR_CB, PAR_CT = range(11)
-N_PAR = 11
+PAR_D0, PAR_RB, PAR_KN, PAR_KS, PAR_SIGMA, PAR_TAU, PAR_ZETA, PAR_CN, PAR_CS, PAR_CB, PAR_CT, PAR_COMP = range(12)
+N_PAR = 12
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,7 @@ class BondModel:
         radius_ratio: rb / min(r_i, r_j) [-], in (0, 1].
         tensile_strength: sigma_c [Pa].
         shear_strength: tau_c [Pa].
+        compressive_strength: sigma_cc [Pa]; 0: the bond never fails in compression.
         damping: critical-damping ratio of the bond dashpots [-], in [0, 1].
         gap_tolerance: pairs whose surface gap is below ``gap_tolerance * min(r_i, r_j)`` at
             bonding time get a bond [-].
@@ -67,6 +72,7 @@ class BondModel:
     radius_ratio: float = 0.5
     tensile_strength: float = 1e5
     shear_strength: float = 1e5
+    compressive_strength: float = 0.0
     damping: float = 0.2
     gap_tolerance: float = 0.05
 
@@ -77,10 +83,11 @@ class BondModel:
             "radius_ratio": 0 < self.radius_ratio <= 1,
             "tensile_strength": self.tensile_strength > 0,
             "shear_strength": self.shear_strength > 0,
+            "compressive_strength": self.compressive_strength >= 0,
             "damping": 0 <= self.damping <= 1,
             "gap_tolerance": 0 <= self.gap_tolerance <= 1,
         }
-        allowed = {"radius_ratio": "in (0, 1]", "damping": "in [0, 1]", "gap_tolerance": "in [0, 1]"}
+        allowed = {"compressive_strength": ">= 0", "radius_ratio": "in (0, 1]", "damping": "in [0, 1]", "gap_tolerance": "in [0, 1]"}
         for key, ok in rules.items():
             value = getattr(self, key)
             if not (math.isfinite(value) and ok):
@@ -110,6 +117,7 @@ def make_bonds(pairs, positions, radii, inv_mass, inv_inertia, model: BondModel)
     par[:, PAR_SIGMA] = model.tensile_strength
     par[:, PAR_TAU] = model.shear_strength
     par[:, PAR_ZETA] = model.damping
+    par[:, PAR_COMP] = model.compressive_strength
     rb = par[:, PAR_RB]
     area, inertia = np.pi * rb**2, np.pi * rb**4 / 4
     with np.errstate(divide="ignore"):
@@ -212,9 +220,11 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     by -= kn * inertia * wby * dt
     bz -= kn * inertia * wbz * dt
     fn = kn * area * (d0 - d)
-    sigma = -fn / area + math.sqrt(bx * bx + by * by + bz * bz) * rb / inertia
+    bend = math.sqrt(bx * bx + by * by + bz * bz) * rb / inertia
+    sigma = -fn / area + bend
     tau = math.sqrt(sx * sx + sy * sy + sz * sz) / area + abs(mt) * rb / polar
-    if sigma >= bonds_par[k, 4] or tau >= bonds_par[k, 5]:
+    comp = bonds_par[k, 11]
+    if sigma >= bonds_par[k, 4] or tau >= bonds_par[k, 5] or (comp > 0.0 and fn / area + bend >= comp):
         bonds_broken[k] = 1
         return 1
     st[0] = sx
