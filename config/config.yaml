@@ -14,6 +14,8 @@ snow:                             # the DEM snow (grains + sintered bonds)
   rolling_model: epsd             # cdt | epsd | none (epsd has a true static state)
   rolling_damping: 0.3            # EPSD rolling dashpot ratio
   cohesion_energy_density_J_m3: 2.0e+4   # SJKR cohesion, active while the bed forms
+  yield_pressure_Pa: 0.0          # contact yield pressure: crushed grains keep their flat (0: elastic)
+  sinter_strength_Pa: 0.0         # neck strength of a crushed contact (0, or < yield_pressure_Pa)
   bonds:                          # parallel (sintered) bonds glued when the bed is made
     enabled: true
     young_modulus_Pa: 1.5e+6
@@ -21,6 +23,7 @@ snow:                             # the DEM snow (grains + sintered bonds)
     radius_ratio: 0.5
     tensile_strength_Pa: 5.0e+5
     shear_strength_Pa: 5.0e+5
+    compressive_strength_Pa: 0.0  # crushing strength (0: bonds never fail in compression)
     damping: 0.2
     gap_tolerance: 0.05
 

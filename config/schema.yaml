@@ -89,6 +89,18 @@ properties:
         minimum: 0.0
         maximum: 1.0e+7
         default: 2.0e+4
+      yield_pressure_Pa:
+        description: "Mean contact pressure at which a grain contact yields plastically (the grain crushes and keeps its flat) [Pa]; 0: elastic grains."
+        type: number
+        minimum: 0.0
+        maximum: 1.0e+10
+        default: 0.0
+      sinter_strength_Pa:
+        description: "Strength of the neck a yielded contact sinters into [Pa]; 0 (no neck) or below yield_pressure_Pa."
+        type: number
+        minimum: 0.0
+        maximum: 1.0e+10
+        default: 0.0
       bonds:
         description: "Parallel (sintered) bonds glued between touching grains when the bed is made."
         type: object
@@ -129,6 +141,12 @@ properties:
             minimum: 0.0
             maximum: 1.0e+9
             default: 5.0e+5
+          compressive_strength_Pa:
+            description: "Bond compressive strength [Pa]; a bond crushes above it (0: never, the PFC bond)."
+            type: number
+            minimum: 0.0
+            maximum: 1.0e+9
+            default: 0.0
           damping:
             description: "Bond damping ratio [-]."
             type: number

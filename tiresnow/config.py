@@ -183,6 +183,12 @@ def check_consistency(cfg: Mapping) -> None:
         raise ConfigError(
             f"plate_test.radii_m: the largest plate (diameter {2 * max(pt['radii_m']):g} m) must be narrower than "
             f"the plate bed (min(bed_length_m, bed_width_m) = {span:g} m)", "plate_test.radii_m")
+    sn = cfg["snow"]
+    if sn["sinter_strength_Pa"] > 0 and not sn["sinter_strength_Pa"] < sn["yield_pressure_Pa"]:
+        raise ConfigError(
+            f"snow.sinter_strength_Pa = {sn['sinter_strength_Pa']:g} must be 0 or below snow.yield_pressure_Pa = "
+            f"{sn['yield_pressure_Pa']:g} (a neck stronger than the grain would crush its own contact)",
+            "snow.sinter_strength_Pa")
     tt = cfg["tire_test"]
     try:
         tire = parse_tire_size(tt["size_code"])

@@ -115,6 +115,9 @@ BAD = [
     ({"models": {"rebound_ratio_source": "measured"}}, "models.rebound_ratio_source", "'dem'"),
     ({"recording": {"color_by": "red"}}, "recording.color_by", "displacement_z, speed"),
     ({"contact": {"snow_rubber": {"friction": -1}}}, "contact.snow_rubber.friction", "0 <= value <= 2"),
+    ({"snow": {"yield_pressure_Pa": 1e5, "sinter_strength_Pa": 2e5}}, "snow.sinter_strength_Pa",
+     "below snow.yield_pressure_Pa = 100000"),
+    ({"snow": {"sinter_strength_Pa": 1e4}}, "snow.sinter_strength_Pa", "below snow.yield_pressure_Pa = 0"),
     ({"run": "my run"}, "run", "pattern"),
     ({"extra": 1}, "extra", "unknown key"),
 ]

@@ -34,7 +34,8 @@ def snow_material(cfg) -> Material:
     return Material(young_modulus=s["young_modulus_Pa"], poisson_ratio=s["poisson_ratio"],
                     density=s["density_kg_m3"], restitution=s["restitution"], friction=s["friction"],
                     rolling_friction=s["rolling_friction"],
-                    cohesion_energy_density=s["cohesion_energy_density_J_m3"])
+                    cohesion_energy_density=s["cohesion_energy_density_J_m3"],
+                    yield_pressure=s["yield_pressure_Pa"], sinter_strength=s["sinter_strength_Pa"])
 
 
 def bond_model(cfg) -> BondModel | None:
@@ -43,7 +44,8 @@ def bond_model(cfg) -> BondModel | None:
         return None
     return BondModel(young_modulus=b["young_modulus_Pa"], stiffness_ratio=b["stiffness_ratio"],
                      radius_ratio=b["radius_ratio"], tensile_strength=b["tensile_strength_Pa"],
-                     shear_strength=b["shear_strength_Pa"], damping=b["damping"],
+                     shear_strength=b["shear_strength_Pa"],
+                     compressive_strength=b["compressive_strength_Pa"], damping=b["damping"],
                      gap_tolerance=b["gap_tolerance"])
 
 
