@@ -87,3 +87,14 @@ def test_rut_height_is_the_rut_floor_not_a_stray_grain_or_the_rut_edges():
     radii = np.full(len(pos), r)
     assert rut_height(pos, radii, 0.5, 0.3, 0.08, 4 * r) == pytest.approx(0.05)
     assert math.isnan(rut_height(pos, radii, 2.0, 0.3, 0.08, 4 * r))  # nothing behind the tire
+
+
+def test_overlap_ratios_are_delta_over_r_star_of_touching_pairs_under_the_mask():
+    from tiresnow.rigs.measure import overlap_ratios, overlap_summary
+
+    r = np.array([0.01, 0.01, 0.005, 0.01])
+    pos = np.array([[0, 0, 0], [0.019, 0, 0], [0.0, 0.0134, 0], [1.0, 0, 0]])  # 0-1: 1 mm; 0-2: 1.6 mm
+    ratios = overlap_ratios(pos, r, np.array([True, False, False, False]))
+    assert sorted(ratios) == pytest.approx(sorted([0.001 / 0.005, 0.0016 / (0.005 / 1.5)]))
+    assert len(overlap_ratios(pos, r, np.array([False, False, False, True]))) == 0  # a lone grain
+    assert math.isnan(overlap_summary(pos, r, np.zeros(4, bool))["overlap_ratio_p90"])

@@ -1,8 +1,10 @@
-"""Measurements from particles and time series: rut height behind a tire, steady state."""
+"""Measurements from particles and time series: rut height behind a tire, steady state, grain
+overlaps under a load."""
 
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 
 def rut_height(positions, radii, x_center, radius, track_half_width, bin_width):
@@ -49,3 +51,27 @@ def detect_steady(time, signal, reference, *, start, min_window, drift_tolerance
             continue
         return float(t_s)
     return None
+
+
+def overlap_ratios(positions, radii, mask):
+    """delta / R* [-] of every touching grain pair with at least one grain in ``mask``:
+    delta = r_i + r_j - |x_j - x_i|, R* = r_i r_j / (r_i + r_j). Hertz (and the SJKR cohesion
+    check, 0.05) assume delta << R*; this says how far a loaded bed is from that."""
+    if not np.any(mask):
+        return np.zeros(0)
+    pairs = cKDTree(positions).query_pairs(2.0 * float(radii.max()), output_type="ndarray")
+    i, j = pairs[:, 0], pairs[:, 1]
+    keep = mask[i] | mask[j]
+    i, j = i[keep], j[keep]
+    delta = radii[i] + radii[j] - np.linalg.norm(positions[j] - positions[i], axis=1)
+    touching = delta > 0
+    return (delta * (radii[i] + radii[j]) / (radii[i] * radii[j]))[touching]
+
+
+def overlap_summary(positions, radii, mask):
+    """``{"overlap_ratio_p90": ..., "overlap_ratio_max": ...}`` of :func:`overlap_ratios` (NaN
+    when no grain pair under ``mask`` touches)."""
+    r = overlap_ratios(positions, radii, mask)
+    if len(r) == 0:
+        return {"overlap_ratio_p90": float("nan"), "overlap_ratio_max": float("nan")}
+    return {"overlap_ratio_p90": float(np.percentile(r, 90)), "overlap_ratio_max": float(r.max())}

@@ -18,6 +18,8 @@ of the load (means, because the disk rattles on individual grains); the sinkage 
 depth over that hold. A run
 that reaches ``max_time_s`` first reports ``equilibrium: false`` (and its last depth), never a
 result passed off as equilibrium.
+The summary's ``overlap_ratio_p90`` / ``overlap_ratio_max`` are delta/R* of the grain contacts
+below the disk (within its radius) at the end (:func:`~tiresnow.rigs.measure.overlap_ratios`).
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ import numpy as np
 
 import tiresnow.dem as dem
 
+from .measure import overlap_summary
 from .probe import attach_probe, finish_run
 from .snow import PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, materials, plate_symmetric, simulation_options
 
@@ -141,5 +144,8 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
         "sinking_rate_m_s": float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
                                   max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12)),
     }
+    c = sim.body(plate).position
+    under = np.hypot(sim.positions[:, 0] - c[0], sim.positions[:, 1] - c[1]) < radius_m
+    summary.update(overlap_summary(sim.positions, sim.radii, under))
     finish_run(out_dir, probe, cols, summary)
     return summary

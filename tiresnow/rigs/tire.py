@@ -27,6 +27,10 @@ mean, half a grain radius) and the vertical force averages Fz within 3 %, over a
 least ``steady_window_s``. The summary holds means and standard deviations over that window;
 ``steady: false`` flags a run where none was found (its statistics then cover the last
 ``steady_window_s`` and must not be read as a steady result).
+
+Contact-model check: ``overlap_ratio_p90`` / ``overlap_ratio_max`` are delta/R* of the grain
+contacts under the contact patch (|x - x_tire| < R sin theta_f, |y - y_tire| < B/2) at the end of
+the run (:func:`~tiresnow.rigs.measure.overlap_ratios`); Hertz assumes delta << R*.
 """
 
 from __future__ import annotations
@@ -39,7 +43,7 @@ import numpy as np
 
 import tiresnow.dem as dem
 
-from .measure import detect_steady, rut_height
+from .measure import detect_steady, overlap_summary, rut_height
 from .probe import attach_probe, finish_run
 from .snow import RUBBER, SNOW, STEEL, SYMMETRY, materials, simulation_options, tire_geometry, tire_symmetric
 
@@ -189,6 +193,11 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
                     "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
                     "bonds_total": int(len(sim.bonds_broken)), "radius_m": float(r), "width_m": float(b),
                     "seed": int(bed.seed), "surface_m": float(surface)})
+    c = sim.body(tire).position
+    h0 = min(max(surface - low(sim), 0.0), r)
+    half_contact = math.sqrt(2.0 * r * h0 - h0 * h0)  # R sin(theta_f)
+    under = (np.abs(sim.positions[:, 0] - c[0]) < half_contact) & (np.abs(sim.positions[:, 1] - c[1]) < 0.5 * b)
+    summary.update(overlap_summary(sim.positions, sim.radii, under))
     finish_run(out_dir, probe, cols, summary)
     return summary
 

@@ -1,0 +1,105 @@
+"""One candidate snow, measured: tire and plate cells on freshly packed beds, one line per run.
+
+The calibration tool behind docs/calibration.md. Config keys are set on the command line, the
+beds are packed with them (bonds are glued at packing), and each run prints what the
+calibration targets ask for (sinkage, mu_eq, lambda, steady / at rest, bonds broken) and how far
+the loaded contacts are from Hertz (delta/R*, p90 and max under the load).
+
+    python benchmarks/snow_scan.py --set snow.yield_pressure_Pa=2e5 \\
+        --set snow.bonds.compressive_strength_Pa=3e5 --tire 3000:0.05 --tire 5000:0.15 \\
+        --plate 0.1:5000 [--plate-bed 0.6]
+
+``--plate-bed L`` packs an L x L plate bed (default: the configured 1.0 x 1.0 m) to scan faster;
+say so when quoting its numbers. Values are parsed as YAML (``1e5``, ``true``, ``[1, 2]``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+
+import numba
+import yaml
+
+from tiresnow.config import ConfigError, check_fidelity, load_config
+from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
+
+
+def parse_set(text):
+    """``a.b.c=value`` -> nested dict ``{"a": {"b": {"c": value}}}`` (value parsed as YAML)."""
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"--set {text!r}: expected KEY.PATH=VALUE")
+    out = node = {}
+    parts = key.split(".")
+    for p in parts[:-1]:
+        node = node.setdefault(p, {})
+    node[parts[-1]] = yaml.safe_load(value)
+    return out
+
+
+def parse_pair(text):
+    a, sep, b = text.partition(":")
+    try:
+        return float(a), float(b)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected two numbers A:B") from None
+
+
+def merge(a, b):
+    for k, v in b.items():
+        a[k] = merge(a.get(k, {}), v) if isinstance(v, dict) else v
+    return a
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--set", type=parse_set, action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--tire", type=parse_pair, action="append", default=[], metavar="LOAD_N:SLIP")
+    ap.add_argument("--plate", type=parse_pair, action="append", default=[], metavar="RADIUS_M:LOAD_N")
+    ap.add_argument("--plate-bed", type=float, metavar="L_M", help="square plate bed side [m] (scan only)")
+    ap.add_argument("--label", default="", help="printed at the start of every line")
+    args = ap.parse_args(argv)
+    overrides = {}
+    for s in args.set:
+        merge(overrides, s)
+    if args.plate_bed:
+        merge(overrides, {"plate_test": {"bed_length_m": args.plate_bed, "bed_width_m": args.plate_bed}})
+    try:
+        cfg = load_config(overrides=overrides)
+        check_fidelity(cfg)
+    except ConfigError as err:
+        sys.exit(f"snow_scan: {err}")
+    numba.set_num_threads(1)
+    tag = f"{args.label} " if args.label else ""
+    if args.tire:
+        t0 = time.perf_counter()
+        bed = make_tire_bed(cfg, 0)
+        print(f"{tag}tire bed: {len(bed.radii)} grains, {len(bed.bond_pairs)} bonds [{time.perf_counter() - t0:.0f} s]",
+              flush=True)
+        for load, slip in args.tire:
+            with tempfile.TemporaryDirectory() as d:
+                s = run_tire_test(cfg, bed, load, slip, 0, d, progress=False)
+            print(f"{tag}tire Fz={load:.0f} N s={slip:.2f}: h0 {s['sinkage_m'] * 1e3:5.1f} mm  mu_eq {s['mu_eq']:.3f}  "
+                  f"lambda {s['rebound_ratio']:.2f}  Rx {s['motion_resistance_N']:.0f} N  Fz_DEM "
+                  f"{s['vertical_force_N']:.0f} N  steady {s['steady']}  bonds broken {s['bonds_broken']}/"
+                  f"{s['bonds_total']}  delta/R* p90 {s['overlap_ratio_p90']:.3f} max {s['overlap_ratio_max']:.3f}  "
+                  f"[{s['wall_time_s']:.0f} s]", flush=True)
+    if args.plate:
+        t0 = time.perf_counter()
+        bed = make_plate_bed(cfg)
+        print(f"{tag}plate bed {bed.size[0]:g} x {bed.size[1]:g} x {bed.height:.3f} m: {len(bed.radii)} grains "
+              f"[{time.perf_counter() - t0:.0f} s]", flush=True)
+        for radius, load in args.plate:
+            with tempfile.TemporaryDirectory() as d:
+                s = run_plate_test(cfg, bed, radius, load, d, progress=False)
+            print(f"{tag}plate r={radius:.2f} m F={load:.0f} N: z {s['sinkage_m'] * 1e3:5.1f} mm  at rest "
+                  f"{s['equilibrium']}  rate {s['sinking_rate_m_s'] * 1e3:.1f} mm/s  bonds broken {s['bonds_broken']}/"
+                  f"{s['bonds_total']}  delta/R* p90 {s['overlap_ratio_p90']:.3f} max {s['overlap_ratio_max']:.3f}  "
+                  f"[{s['wall_time_s']:.0f} s]", flush=True)
+
+
+if __name__ == "__main__":
+    main()
