@@ -10,7 +10,7 @@ the loaded contacts are from Hertz (delta/R*, p90 and max under the load).
         --plate 0.1:5000 [--plate-bed 0.6]
 
 ``--plate-bed L`` packs an L x L plate bed (default: the configured 1.0 x 1.0 m) to scan faster;
-say so when quoting its numbers. Values are parsed as YAML (``1e5``, ``true``, ``[1, 2]``).
+say so when quoting its numbers. Values are parsed as YAML (``true``, ``[1, 2]``) or numbers (``1e5``).
 """
 
 from __future__ import annotations
@@ -36,7 +36,13 @@ def parse_set(text):
     parts = key.split(".")
     for p in parts[:-1]:
         node = node.setdefault(p, {})
-    node[parts[-1]] = yaml.safe_load(value)
+    parsed = yaml.safe_load(value)
+    if isinstance(parsed, str):  # YAML 1.1 reads 1e5 (no dot) as text
+        try:
+            parsed = float(parsed)
+        except ValueError:
+            pass
+    node[parts[-1]] = parsed
     return out
 
 

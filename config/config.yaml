@@ -15,6 +15,7 @@ snow:                             # the DEM snow (grains + sintered bonds)
   rolling_damping: 0.3            # EPSD rolling dashpot ratio
   cohesion_energy_density_J_m3: 2.0e+4   # SJKR cohesion, active while the bed forms
   yield_pressure_Pa: 0.0          # contact yield pressure: crushed grains keep their flat (0: elastic)
+  removed_fraction: 0.0           # grains removed before bonding: a porous skeleton (0: settled packing)
   sinter_strength_Pa: 0.0         # neck strength of a crushed contact (0, or < yield_pressure_Pa)
   bonds:                          # parallel (sintered) bonds glued when the bed is made
     enabled: true

@@ -95,6 +95,12 @@ properties:
         minimum: 0.0
         maximum: 1.0e+10
         default: 0.0
+      removed_fraction:
+        description: "Fraction of the settled grains removed before the bonds are glued (a porous sintered skeleton) [-]; 0: the settled packing."
+        type: number
+        minimum: 0.0
+        exclusiveMaximum: 0.6
+        default: 0.0
       sinter_strength_Pa:
         description: "Strength of the neck a yielded contact sinters into [Pa]; 0 (no neck) or below yield_pressure_Pa."
         type: number

@@ -189,6 +189,9 @@ def check_consistency(cfg: Mapping) -> None:
             f"snow.sinter_strength_Pa = {sn['sinter_strength_Pa']:g} must be 0 or below snow.yield_pressure_Pa = "
             f"{sn['yield_pressure_Pa']:g} (a neck stronger than the grain would crush its own contact)",
             "snow.sinter_strength_Pa")
+    if sn["removed_fraction"] > 0 and not sn["bonds"]["enabled"]:
+        raise ConfigError("snow.removed_fraction > 0 needs snow.bonds.enabled: true (an unbonded skeleton "
+                          "falls together)", "snow.removed_fraction")
     tt = cfg["tire_test"]
     try:
         tire = parse_tire_size(tt["size_code"])

@@ -73,3 +73,16 @@ def test_disk_under_dead_load_comes_to_rest_with_contact_force_balancing_it(bed)
 def test_a_bed_still_moving_is_refused_rather_than_returned_as_settled():
     with pytest.raises(ValueError, match="did not come to rest within max_settle_time=0.02 s"):
         pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, seed=7, n_chunks=2, max_settle_time=0.02)
+
+
+def test_a_porous_skeleton_keeps_a_fraction_of_the_grains_all_bonded_and_at_rest():
+    model = dem.BondModel(young_modulus=1.5e6, tensile_strength=5e5, shear_strength=5e5)
+    dense = pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, seed=7, n_chunks=2, bond_model=model)
+    porous = pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, seed=7, n_chunks=2, bond_model=model, removed_fraction=0.3)
+    assert porous.n_particles < 0.75 * dense.n_particles
+    assert porous.packing_fraction() < 0.8 * dense.packing_fraction()
+    bonded = np.zeros(porous.n_particles, bool)
+    bonded[porous.bond_pairs.reshape(-1)] = True
+    assert bonded.all()  # no loose grain inside the skeleton
+    with pytest.raises(ValueError, match="removed_fraction"):
+        pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, removed_fraction=0.3)  # no bonds

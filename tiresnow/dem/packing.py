@@ -9,7 +9,10 @@
    looser skeleton than the ~0.6 of cohesionless spheres) until the mean speed falls below
    ``settle_speed``;
 3. trim every sphere reaching above the target height, settle again;
-4. glue parallel bonds between touching spheres (the sintered necks).
+4. glue parallel bonds between touching spheres (the sintered necks);
+5. optionally (``removed_fraction`` f > 0, a porous skeleton like snow's): remove a random
+   fraction f of the grains before gluing, drop the grains left without a bond, glue, and settle
+   once more with the bonds carrying the skeleton.
 
 The spheres are stored in cell order (sorted along z, y, x cells of one diameter) so that
 neighbours are close in memory. Same arguments and seed => the same bed, bit for bit, for a
@@ -151,10 +154,19 @@ def _settle(sim, settle_speed, max_time, chunk=0.01, progress=None):
     return sim.time - t0, vrms
 
 
+def _check_rest(vrms, settle_speed, max_settle_time, material):
+    """Never hand on a bed that is still moving as if it were settled."""
+    if not vrms < settle_speed:
+        raise ValueError(f"pack_bed: the bed did not come to rest within max_settle_time={max_settle_time} s "
+                         f"(rms speed {vrms:.2g} m/s, settle_speed={settle_speed} m/s); a strong cohesion "
+                         f"(here {material.cohesion_energy_density:g} J/m^3) or a skeleton that is still "
+                         f"collapsing can keep it moving")
+
+
 def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, seed=0,
              bond_model: BondModel | None = None, cohesion_while_forming=True, fill_ratio=1.15,
              settle_speed=2e-3, max_settle_time=1.5, background_damping=10.0, rolling_model="cdt",
-             n_chunks=None, progress=None) -> Bed:
+             removed_fraction=0.0, n_chunks=None, progress=None) -> Bed:
     """Build a settled (optionally bonded) snow bed; see the module docstring.
 
     Args:
@@ -171,10 +183,16 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
         max_settle_time: simulated-time cap of each settling stage [s].
         background_damping: velocity damping rate [1/s] used only while settling (removed for
             the rigs' runs; it speeds up settling and leaves the static state unchanged).
+        removed_fraction: fraction of the settled grains removed before bonding, in [0, 0.6)
+            (step 5; needs a ``bond_model``).
     """
     lx, ly = (float(s) for s in size)
     if not (lx > 0 and ly > 0 and height > 0 and radius > 0):
         raise ValueError("pack_bed: size, height and radius must be > 0 metres")
+    if not 0 <= removed_fraction < 0.6:
+        raise ValueError(f"removed_fraction must be in [0, 0.6), got {removed_fraction}")
+    if removed_fraction > 0 and bond_model is None:
+        raise ValueError("removed_fraction > 0 needs a bond_model: unbonded grains would just fall together")
     if not 0 <= radius_spread < 1:
         raise ValueError(f"radius_spread must be in [0, 1), got {radius_spread}")
     if height < 4 * radius or min(lx, ly) < 4 * radius:
@@ -215,12 +233,23 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
     sim = new_sim(pos[order], radii[order])
     t_rest, vrms = _settle(sim, settle_speed, max_settle_time, progress=progress)
     t_settle += t_rest
-    if not vrms < settle_speed:  # never hand on a bed that is still moving as if it were settled
-        raise ValueError(f"pack_bed: the bed did not come to rest within max_settle_time={max_settle_time} s "
-                         f"(rms speed {vrms:.2g} m/s, settle_speed={settle_speed} m/s); a strong cohesion "
-                         f"(here {material.cohesion_energy_density:g} J/m^3) can keep it moving")
+    _check_rest(vrms, settle_speed, max_settle_time, material)
     pairs = np.zeros((0, 2), dtype=np.int64)
-    if bond_model is not None:
+    if removed_fraction > 0:
+        keep = rng.random(sim.n_particles) >= removed_fraction
+        pos, radii = sim.positions[keep], sim.radii[keep]
+        sim = new_sim(pos, radii)
+        sim.add_bonds(bond_model)
+        bonded = np.zeros(sim.n_particles, bool)
+        bonded[sim.bonds_ij.reshape(-1)] = True
+        if not bonded.all():  # a grain with no neck would fall through the skeleton
+            sim = new_sim(pos[bonded], radii[bonded])
+            sim.add_bonds(bond_model)
+        t_rest, vrms = _settle(sim, settle_speed, max_settle_time, progress=progress)
+        t_settle += t_rest
+        _check_rest(vrms, settle_speed, max_settle_time, material)
+        pairs = sim.bonds_ij[sim.bonds_broken == 0].copy()
+    elif bond_model is not None:
         sim.add_bonds(bond_model)
         pairs = sim.bonds_ij.copy()
     return Bed(positions=sim.positions.copy(), radii=sim.radii.copy(), size=(lx, ly), height=float(height),

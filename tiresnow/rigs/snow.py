@@ -134,6 +134,7 @@ def _pack(cfg, size, depth, seed, progress=None) -> Bed:
     s = cfg["snow"]
     return pack_bed(size, depth, s["particle_radius_m"], snow_material(cfg), radius_spread=s["radius_spread"],
                     seed=seed, bond_model=bond_model(cfg), rolling_model=s["rolling_model"],
+                    removed_fraction=s["removed_fraction"],
                     n_chunks=cfg["dem"]["threads"], progress=progress)
 
 
