@@ -118,6 +118,9 @@ BAD = [
     ({"snow": {"yield_pressure_Pa": 1e5, "sinter_strength_Pa": 2e5}}, "snow.sinter_strength_Pa",
      "below snow.yield_pressure_Pa = 100000"),
     ({"snow": {"sinter_strength_Pa": 1e4}}, "snow.sinter_strength_Pa", "below snow.yield_pressure_Pa = 0"),
+    ({"snow": {"removed_fraction": 0.3, "bonds": {"enabled": False}}}, "snow.removed_fraction",
+     "needs snow.bonds.enabled"),
+    ({"snow": {"removed_fraction": 0.7}}, "snow.removed_fraction", "0 <= value < 0.6"),
     ({"run": "my run"}, "run", "pattern"),
     ({"extra": 1}, "extra", "unknown key"),
 ]
