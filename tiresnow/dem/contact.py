@@ -54,8 +54,10 @@ crushed contact keeps a permanent indentation and returns only the elastic energ
 
     F_s = sigma_s pi R* min(delta, delta_p)        (attraction; 0 once the grains part)
 
-which needs sigma_s < p_y (else the neck alone would crush the contact further; checked in
-:func:`tiresnow.dem.materials.contact_table`). The normal dashpot uses S_n = 2 E* sqrt(R* delta_e);
+which needs sigma_s < p_y (else the neck alone would crush the contact further; checked by
+:class:`tiresnow.dem.materials.Material` and :func:`~tiresnow.dem.materials.contact_table`). The
+neck pulls in compression too, so a sintered contact carries pi R* (p_y delta - sigma_s delta_p)
+on the envelope. The normal dashpot uses S_n = 2 E* sqrt(R* delta_e);
 the tangential stiffness and the rolling spring use the geometric contact radius sqrt(R* delta),
 which for p_y = 0 is Hertz's. Tests: ``tests/dem/test_plastic.py``.
 
