@@ -47,6 +47,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
     nt = f_buf.shape[0]
     n_planes = p_point.shape[0]
     n_bonds = bonds_ij.shape[0]
+    plastic = yield_p.max() > 0.0  # loop-invariant: an elastic table keeps the elastic loop
     broken_now = 0
     for t in prange(nt):
         fb = f_buf[t]
@@ -94,7 +95,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
                     nx, ny, nz, delta, ri * rj / rs, 1.0 / inv_sum,
                     e_eff[mi, mj], g_eff[mi, mj], beta[mi, mj], mu[mi, mj], mu_r[mi, mj], kc, area,
-                    yield_p[mi, mj], sinter[mi, mj],
+                    yield_p[mi, mj] if plastic else 0.0, sinter[mi, mj] if plastic else 0.0,
                     vjx - vix, vjy - viy, vjz - viz,
                     omega[i, 0] - omega[j, 0], omega[i, 1] - omega[j, 1], omega[i, 2] - omega[j, 2],
                     dt, hist, rhist, k, rolling_model, 1.0 / (inv_inertia[i] + inv_inertia[j]), eta_r)
@@ -178,7 +179,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
                     nx, ny, nz, delta, ri, mass[i],
                     e_eff[mi, mw], g_eff[mi, mw], beta[mi, mw], mu[mi, mw], mu_r[mi, mw], kc, area,
-                    yield_p[mi, mw], sinter[mi, mw],
+                    yield_p[mi, mw] if plastic else 0.0, sinter[mi, mw] if plastic else 0.0,
                     wvx - vix, wvy - viy, wvz - viz,
                     omega[i, 0] - wwx, omega[i, 1] - wwy, omega[i, 2] - wwz,
                     dt, whist, wrhist, k, rolling_model, 0.4 * mass[i] * ri * ri, eta_r)
