@@ -28,11 +28,11 @@ or, with a compressive strength (snow's necks crush; 0 = never, the PFC bond), w
 
     sigma_c = |F_n|_signed / A + |M_b| rb / I  >=  compressive_strength   (compression positive)
 
-Storage (B bonds): ``bonds_ij`` (B, 2) int64; ``bonds_par`` (B, 11) = d0, rb, kn, ks,
+Storage (B bonds): ``bonds_ij`` (B, 2) int64; ``bonds_par`` (B, 12) = d0, rb, kn, ks,
 tensile_strength, shear_strength, damping ratio, then the dashpot coefficients c_n, c_s
 [N s/m] and c_b, c_t [N m s] (``2 zeta sqrt(k m*)`` with the pair's reduced mass and moment of
-inertia, fixed at bonding), then compressive_strength (0: none); ``bonds_state`` (B, 9) = F_s, M_t, M_b on j; ``bonds_broken`` (B,)
-uint8.
+inertia, fixed at bonding), then compressive_strength (0: none); ``bonds_state`` (B, 9) = F_s,
+M_t, M_b on j; ``bonds_broken`` (B,) uint8.
 """
 
 from __future__ import annotations
@@ -87,7 +87,8 @@ class BondModel:
             "damping": 0 <= self.damping <= 1,
             "gap_tolerance": 0 <= self.gap_tolerance <= 1,
         }
-        allowed = {"compressive_strength": ">= 0", "radius_ratio": "in (0, 1]", "damping": "in [0, 1]", "gap_tolerance": "in [0, 1]"}
+        allowed = {"compressive_strength": ">= 0", "radius_ratio": "in (0, 1]", "damping": "in [0, 1]",
+                   "gap_tolerance": "in [0, 1]"}
         for key, ok in rules.items():
             value = getattr(self, key)
             if not (math.isfinite(value) and ok):
@@ -223,7 +224,7 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     bend = math.sqrt(bx * bx + by * by + bz * bz) * rb / inertia
     sigma = -fn / area + bend
     tau = math.sqrt(sx * sx + sy * sy + sz * sz) / area + abs(mt) * rb / polar
-    comp = bonds_par[k, 11]
+    comp = bonds_par[k, PAR_COMP]
     if sigma >= bonds_par[k, 4] or tau >= bonds_par[k, 5] or (comp > 0.0 and fn / area + bend >= comp):
         bonds_broken[k] = 1
         return 1
