@@ -165,3 +165,13 @@ def test_pair_values_yield_of_the_softer_material_and_a_neck_below_it():
         dem.Material(yield_pressure=1e5, sinter_strength=1e5)
     with pytest.raises(ValueError, match="sinter_strength"):
         dem.contact_table([soft, hard], {(0, 1): {"sinter_strength": 3e5}})
+
+
+def test_cohesion_and_neck_that_outpull_the_yield_envelope_are_refused():
+    # SJKR pulls with k * 2 pi R* delta, the neck with sigma_s pi R* delta_p, the envelope pushes
+    # with pi p_y R* delta: 2 k + sigma_s >= p_y would squash a yielding contact without bound
+    ok = dem.Material(yield_pressure=5e6, sinter_strength=2e6, cohesion_energy_density=1e6)
+    dem.contact_table([ok])
+    bad = dem.Material(yield_pressure=5e6, sinter_strength=4e6, cohesion_energy_density=1e6)
+    with pytest.raises(ValueError, match=r"2 k \+ sigma_s < yield_pressure"):
+        dem.contact_table([bad])

@@ -30,7 +30,10 @@ overlap where the Hertz force balances k A, A ~ 2 pi R* delta (spheres and plane
     delta_c / R* = (3 pi k / (2 E*))^2
 
 Hertz holds for small overlaps; :func:`contact_table` refuses pairs with delta_c / R* above
-``MAX_COHESIVE_OVERLAP`` = 0.05. Measured (E = 10 MPa grains, E* = 5.5 MPa): k = 2e5 J/m^3
+``MAX_COHESIVE_OVERLAP`` = 0.05. On a yielding pair the envelope pi p_y R* delta is linear in
+delta, like the attraction (2 k + sigma_s) pi R* delta of the cohesion and the neck, so a
+contact is pulled in without bound unless 2 k + sigma_s < p_y (refused otherwise; measured: a
+bed packed at k = 2.5e6 J/m^3, sigma_s = 4 MPa, p_y = 5 MPa blew up at the floor). Measured (E = 10 MPa grains, E* = 5.5 MPa): k = 2e5 J/m^3
 (delta_c/R* = 0.03) settles a bed; k = 1e6 J/m^3 (0.74) squashes grains into each other and into
 the walls, and beds never came to rest (rms grain speeds 0.06-2.5 m/s; settled: < 0.002 m/s).
 """
@@ -185,6 +188,12 @@ def contact_table(materials, overrides=None) -> ContactTable:
             coh[i, j] = pair["cohesion_energy_density"]
             yld[i, j] = pair["yield_pressure"]
             sint[i, j] = pair["sinter_strength"]
+            if yld[i, j] > 0 and 2.0 * coh[i, j] + sint[i, j] >= yld[i, j]:
+                raise ValueError(
+                    f"cohesion_energy_density={coh[i, j]:g} J/m^3 and sinter_strength={sint[i, j]:g} Pa of the "
+                    f"material pair ({i}, {j}) pull a yielding contact in without bound (their attraction "
+                    f"(2 k + sigma_s) pi R* delta reaches the yield envelope pi p_y R* delta): keep "
+                    f"2 k + sigma_s < yield_pressure = {yld[i, j]:g} Pa")
             ratio = cohesive_overlap(coh[i, j], e_eff[i, j])
             if ratio > MAX_COHESIVE_OVERLAP:
                 k_max = 2.0 * e_eff[i, j] * math.sqrt(MAX_COHESIVE_OVERLAP) / (3.0 * math.pi)
