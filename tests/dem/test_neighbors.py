@@ -6,10 +6,12 @@ import pytest
 import tiresnow.dem as dem
 
 
-def _loaded_sphere_on_fixed_bed(skin):
+def _loaded_sphere_on_fixed_bed(skin, yield_pressure=0.0):
     """A sphere resting on a fixed sphere and a floor, pushed sideways by a load below the
-    Coulomb limit: it must hold still on its tangential springs (history!)."""
-    m = dem.Material(young_modulus=1e7, restitution=0.3, friction=0.5, rolling_friction=0.2)
+    Coulomb limit: it must hold still on its tangential springs (history!). With a yield
+    pressure its contacts also rest on their plastic overlaps (more history)."""
+    m = dem.Material(young_modulus=1e7, restitution=0.3, friction=0.5, rolling_friction=0.2,
+                     yield_pressure=yield_pressure)
     sim = dem.Simulation([m], rolling_model="epsd", skin=skin, domain=((-1, -1, -1), (1, 1, 1)))
     r = 0.005
     sim.add_spheres([[0, 0, r], [0.0085, 0, 0.01]], r, fixed=[True, False])
@@ -20,9 +22,14 @@ def _loaded_sphere_on_fixed_bed(skin):
     return sim
 
 
-def test_history_survives_frequent_rebuilds():
-    coarse = _loaded_sphere_on_fixed_bed(skin=2e-3)
-    fine = _loaded_sphere_on_fixed_bed(skin=1e-9)  # rebuilds on (nearly) every step
+@pytest.mark.parametrize("yield_pressure", [0.0, 3e4])
+def test_history_survives_frequent_rebuilds(yield_pressure):
+    coarse = _loaded_sphere_on_fixed_bed(skin=2e-3, yield_pressure=yield_pressure)
+    fine = _loaded_sphere_on_fixed_bed(skin=1e-9, yield_pressure=yield_pressure)  # rebuilds ~every step
+    if yield_pressure:
+        # the floor contact has yielded (3e4 Pa; the grain slid off the fixed one): were its plastic
+        # overlap lost at a rebuild, Hertz on the whole overlap would throw the grain up
+        assert (fine._lists[6][:, 3] > 1e-5).any()
     assert fine.n_rebuilds > 20 * coarse.n_rebuilds
     # no creep: history kept, the sphere rests on its springs
     assert abs(fine.velocities[1]).max() < 1e-5
