@@ -23,7 +23,7 @@ import time
 import numba
 import yaml
 
-from tiresnow.config import ConfigError, check_fidelity, load_config
+from tiresnow.config import ConfigError, check_fidelity, load_config, merge
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 
 
@@ -54,12 +54,6 @@ def parse_pair(text):
         raise argparse.ArgumentTypeError(f"{text!r}: expected two numbers A:B") from None
 
 
-def merge(a, b):
-    for k, v in b.items():
-        a[k] = merge(a.get(k, {}), v) if isinstance(v, dict) else v
-    return a
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--set", type=parse_set, action="append", default=[], metavar="KEY=VALUE")
@@ -70,9 +64,9 @@ def main(argv=None):
     args = ap.parse_args(argv)
     overrides = {}
     for s in args.set:
-        merge(overrides, s)
+        overrides = merge(overrides, s)
     if args.plate_bed:
-        merge(overrides, {"plate_test": {"bed_length_m": args.plate_bed, "bed_width_m": args.plate_bed}})
+        overrides = merge(overrides, {"plate_test": {"bed_length_m": args.plate_bed, "bed_width_m": args.plate_bed}})
     try:
         cfg = load_config(overrides=overrides)
         check_fidelity(cfg)

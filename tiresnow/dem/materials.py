@@ -30,12 +30,14 @@ overlap where the Hertz force balances k A, A ~ 2 pi R* delta (spheres and plane
     delta_c / R* = (3 pi k / (2 E*))^2
 
 Hertz holds for small overlaps; :func:`contact_table` refuses pairs with delta_c / R* above
-``MAX_COHESIVE_OVERLAP`` = 0.05. On a yielding pair the envelope pi p_y R* delta is linear in
-delta, like the attraction (2 k + sigma_s) pi R* delta of the cohesion and the neck, so a
-contact is pulled in without bound unless 2 k + sigma_s < p_y (refused otherwise; measured: a
-bed packed at k = 2.5e6 J/m^3, sigma_s = 4 MPa, p_y = 5 MPa blew up at the floor). Measured (E = 10 MPa grains, E* = 5.5 MPa): k = 2e5 J/m^3
+``MAX_COHESIVE_OVERLAP`` = 0.05. Measured (E = 10 MPa grains, E* = 5.5 MPa): k = 2e5 J/m^3
 (delta_c/R* = 0.03) settles a bed; k = 1e6 J/m^3 (0.74) squashes grains into each other and into
 the walls, and beds never came to rest (rms grain speeds 0.06-2.5 m/s; settled: < 0.002 m/s).
+
+On a yielding pair the envelope pi p_y R* delta is linear in delta, like the attraction
+(2 k + sigma_s) pi R* delta of the cohesion and the neck, so a contact is pulled in without bound
+unless 2 k + sigma_s < p_y (refused otherwise; measured: a bed packed at k = 2.5e6 J/m^3,
+sigma_s = 4 MPa, p_y = 5 MPa blew up at the floor).
 """
 
 from __future__ import annotations
