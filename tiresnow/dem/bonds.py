@@ -28,6 +28,11 @@ or, with a compressive strength (snow's necks crush; 0 = never, the PFC bond), w
 
     sigma_c = |F_n|_signed / A + |M_b| rb / I  >=  compressive_strength   (compression positive)
 
+Pressure sintering (:meth:`~tiresnow.dem.Simulation.enable_pressure_sintering`): during a run,
+a touching pair without an intact bond whose Hertz mean contact pressure reaches a threshold
+(:func:`pressed_pairs`) gets a bond of its own model, glued where the pair is (d0 = d, no load), so
+it holds the compaction that formed it and resists what follows.
+
 Storage (B bonds): ``bonds_ij`` (B, 2) int64; ``bonds_par`` (B, 12) = d0, rb, kn, ks,
 tensile_strength, shear_strength, damping ratio, then the dashpot coefficients c_n, c_s
 [N s/m] and c_b, c_t [N m s] (``2 zeta sqrt(k m*)`` with the pair's reduced mass and moment of
@@ -45,7 +50,9 @@ import numpy as np
 from ._numba import FASTMATH, njit
 from .contact import rotate_into_plane, surface_velocity
 
-__all__ = ["BondModel", "find_bond_pairs", "make_bonds"]
+__all__ = ["BondModel", "find_bond_pairs", "make_bonds", "pressed_pairs"]
+
+MAX_SINTERED = 12  # new bonds a sphere may gather by pressure sintering (its kissing number)
 
 PAR_D0, PAR_RB, PAR_KN, PAR_KS, PAR_SIGMA, PAR_TAU, PAR_ZETA, PAR_CN, PAR_CS, PAR_CB, PAR_CT, PAR_COMP = range(12)
 N_PAR = 12
@@ -134,7 +141,34 @@ def make_bonds(pairs, positions, radii, inv_mass, inv_inertia, model: BondModel)
     return pairs, par, np.zeros((len(pairs), 9)), np.zeros(len(pairs), dtype=np.uint8)
 
 
-def bond_critical_timestep(bonds_ij, bonds_par, masses, radii):
+def pressed_pairs(positions, radii, materials_index, e_eff, start, nbr, min_pressure, bonds_ij, bonds_broken):
+    """Touching pairs (i < j) of the neighbour list, not joined by an intact bond, whose Hertz
+    mean contact pressure has reached ``min_pressure`` [Pa]: pressure sintering.
+
+        p_m = F_n / (pi a^2) = 4 E* / (3 pi) sqrt(delta / R*),   a = sqrt(R* delta)
+
+    (the elastic Hertz estimate; ``e_eff`` is the (M, M) table of E*). A pair whose bond broke may
+    sinter again. Returns an (K, 2) int64 array.
+    """
+    rows = np.repeat(np.arange(len(radii)), np.diff(start))
+    cols = nbr[: len(rows)]
+    ri, rj = radii[rows], radii[cols]
+    delta = ri + rj - np.linalg.norm(positions[cols] - positions[rows], axis=1)
+    touching = delta > 0
+    rows, cols, ri, rj, delta = rows[touching], cols[touching], ri[touching], rj[touching], delta[touching]
+    p_mean = 4.0 * e_eff[materials_index[rows], materials_index[cols]] / (3.0 * math.pi) * np.sqrt(
+        delta * (ri + rj) / (ri * rj))
+    hot = p_mean >= min_pressure
+    if not hot.any():
+        return np.zeros((0, 2), dtype=np.int64)
+    i, j = np.minimum(rows[hot], cols[hot]), np.maximum(rows[hot], cols[hot])
+    n = len(radii)
+    bi, bj = bonds_ij[bonds_broken == 0].T
+    new = ~np.isin(i * n + j, np.minimum(bi, bj) * n + np.maximum(bi, bj))
+    return np.stack([i[new], j[new]], axis=1).astype(np.int64)
+
+
+def bond_critical_timestep(bonds_ij, bonds_par, masses, radii, sintering: BondModel | None = None):
     """1/omega_max [s] of the stiffest sphere on its bonds (0 bonds: inf).
 
     Each sphere i is an oscillator on all of its bonds at once (the grains of a sintered bed carry
@@ -147,10 +181,14 @@ def bond_critical_timestep(bonds_ij, bonds_par, masses, radii):
     for omega dt < 2; tiresnow's limit is dt <= 1/omega_max (a factor 2 of margin). A per-bond
     estimate is not enough: it let a bonded bed at dt = 0.2 T_R vibrate ("boil") and creep under a
     plate, which a smaller dt removed (measured, see docs/performance.md).
+
+    ``sintering``: the model of bonds that may still form during the run (pressure sintering);
+    every sphere is then charged ``MAX_SINTERED`` more of them, each to the smallest sphere (the
+    stiffest such bond), on top of the bonds it has: a bound that holds whatever forms later.
     """
-    if len(bonds_ij) == 0:
-        return math.inf
     n = len(masses)
+    if n == 0 or (len(bonds_ij) == 0 and sintering is None):
+        return math.inf
     rb = bonds_par[:, PAR_RB]
     kn, ks = bonds_par[:, PAR_KN], bonds_par[:, PAR_KS]
     area, inertia = math.pi * rb**2, math.pi * rb**4 / 4
@@ -160,8 +198,15 @@ def bond_critical_timestep(bonds_ij, bonds_par, masses, radii):
         idx = bonds_ij[:, side]
         np.add.at(k_t, idx, kn * area)
         np.add.at(k_r, idx, kn * inertia + ks * area * radii[idx] ** 2)
+    if sintering is not None:
+        r_min = float(radii.min())
+        kn = sintering.young_modulus / (radii + r_min)
+        rb = sintering.radius_ratio * np.minimum(radii, r_min)
+        area = math.pi * rb**2
+        k_t = k_t + MAX_SINTERED * kn * area
+        k_r = k_r + MAX_SINTERED * (kn * math.pi * rb**4 / 4 + kn / sintering.stiffness_ratio * area * radii**2)
     omega2 = np.maximum(k_t / masses, k_r / (0.4 * masses * radii**2))
-    return float(1.0 / math.sqrt(omega2.max()))
+    return float(1.0 / math.sqrt(omega2.max())) if omega2.max() > 0 else math.inf
 
 
 @njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")

@@ -30,7 +30,7 @@ import numpy as np
 
 from . import integrator as _int
 from .bodies import RigidBody
-from .bonds import N_PAR, BondModel, bond_critical_timestep, find_bond_pairs, make_bonds
+from .bonds import N_PAR, BondModel, bond_critical_timestep, find_bond_pairs, make_bonds, pressed_pairs
 from .contact import ROLLING_MODELS
 from .forces import allocate_buffers, compute_forces, reduce_buffers
 from .materials import Material, contact_table, rayleigh_timestep
@@ -121,6 +121,8 @@ class Simulation:
         self.step_count = 0
         self.n_rebuilds = 0
         self.bonds_broken_total = 0
+        self.bonds_sintered_total = 0
+        self.sintering = None   # (BondModel, min_pressure) once enable_pressure_sintering is called
         self._observers = []
         self._run_end = None
 
@@ -230,16 +232,57 @@ class Simulation:
             self._ensure_lists()
             start, nbr = self._lists[0], self._lists[1]
             pairs = find_bond_pairs(self.positions, self.radii, model.gap_tolerance, start, nbr)
-        ij, par, state, broken = make_bonds(pairs, self.positions, self.radii, *self._inv(), model)
         self.bond_model = model
+        return self._append_bonds(model, pairs)
+
+    def _append_bonds(self, model, pairs, check=True):
+        ij, par, state, broken = make_bonds(pairs, self.positions, self.radii, *self._inv(), model)
         self.bonds_ij = np.concatenate([self.bonds_ij, ij])
         self.bonds_par = np.concatenate([self.bonds_par, par])
         self.bonds_state = np.concatenate([self.bonds_state, state])
         self.bonds_broken = np.concatenate([self.bonds_broken, broken])
-        if self._dt is not None:
+        if check and self._dt is not None:
             self._check_dt(self._dt)
         self._forces_valid = False
         return len(ij)
+
+    def enable_pressure_sintering(self, model: BondModel, min_pressure, every_s):
+        """Let pressed contacts sinter during the run: every ``every_s`` seconds [s], each touching
+        pair not joined by an intact bond whose Hertz mean contact pressure has reached
+        ``min_pressure`` [Pa] (:func:`~tiresnow.dem.bonds.pressed_pairs`) gets a ``model`` bond,
+        glued where the pair is (no load at gluing: it holds the compaction that formed it and
+        resists what follows). The time step is checked against the bond limit with room for
+        ``MAX_SINTERED`` such bonds per sphere (:func:`~tiresnow.dem.bonds.bond_critical_timestep`),
+        so a neck stiff enough to destabilise the run is refused now, not part-way through it.
+        The count of bonds made is ``bonds_sintered_total``."""
+        if not isinstance(model, BondModel):
+            raise TypeError("enable_pressure_sintering: need a tiresnow.dem.BondModel")
+        if not (min_pressure > 0 and math.isfinite(min_pressure)):
+            raise ValueError(f"min_pressure must be > 0 Pa, got {min_pressure!r}")
+        if not (every_s > 0 and math.isfinite(every_s)):
+            raise ValueError(f"every_s must be > 0 seconds, got {every_s!r}")
+        if self.sintering is not None:
+            raise ValueError("enable_pressure_sintering: already enabled")
+        resolved = self._dt is not None
+        self.sintering = (model, float(min_pressure))
+        try:
+            if resolved:
+                self._check_dt(self._dt)
+            dt = self.dt
+        except ValueError:
+            self.sintering = None
+            if not resolved:
+                self._dt = None
+            raise
+
+        def sinter(s):
+            pairs = pressed_pairs(s.positions, s.radii, s.materials_index, s.table.e_eff, s._lists[0], s._lists[1],
+                                  min_pressure, s.bonds_ij, s.bonds_broken)
+            if len(pairs):
+                s._append_bonds(model, pairs, check=False)  # within the bound checked above
+                s.bonds_sintered_total += len(pairs)
+
+        self.add_observer(sinter, every=max(1, int(round(every_s / dt))))
 
     def add_observer(self, callback, every):
         """Call ``callback(sim)`` every ``every`` steps (> 0) during :meth:`run`."""
@@ -269,14 +312,18 @@ class Simulation:
         of a sane run), omega_bond,max the stiffest bond oscillator (velocity Verlet needs
         omega dt < 2; a factor 2 is kept as margin).
         """
-        return min(self.rayleigh_timestep(),
-                   bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii))
+        return min(self.rayleigh_timestep(), self._bond_limit())
+
+    def _bond_limit(self):
+        sinter = None if self.sintering is None else self.sintering[0]
+        return bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii, sinter)
 
     def _check_dt(self, dt):
         limit = self.stable_timestep()
         if dt > limit:
             raise ValueError(f"dt={dt:.3e} s exceeds the stable limit {limit:.3e} s "
-                             f"(min of the Rayleigh step {self.rayleigh_timestep():.3e} s and the bond limit)")
+                             f"(min of the Rayleigh step {self.rayleigh_timestep():.3e} s and the bond limit"
+                             f"{', with room for pressure-sintered bonds' if self.sintering else ''})")
 
     @property
     def dt(self):
