@@ -60,6 +60,7 @@ def main(argv=None):
     ap.add_argument("--tire", type=parse_pair, action="append", default=[], metavar="LOAD_N:SLIP")
     ap.add_argument("--plate", type=parse_pair, action="append", default=[], metavar="RADIUS_M:LOAD_N")
     ap.add_argument("--plate-bed", type=float, metavar="L_M", help="square plate bed side [m] (scan only)")
+    ap.add_argument("--repeat", type=int, default=0, help="tire bed of this repeat (seed tire_test.seed + repeat)")
     ap.add_argument("--label", default="", help="printed at the start of every line")
     args = ap.parse_args(argv)
     overrides = {}
@@ -72,20 +73,23 @@ def main(argv=None):
         check_fidelity(cfg)
     except ConfigError as err:
         sys.exit(f"snow_scan: {err}")
+    if not 0 <= args.repeat < cfg["tire_test"]["repeats"]:
+        sys.exit(f"snow_scan: --repeat must be in [0, {cfg['tire_test']['repeats'] - 1}], got {args.repeat}")
     numba.set_num_threads(1)
     tag = f"{args.label} " if args.label else ""
     if args.tire:
         t0 = time.perf_counter()
-        bed = make_tire_bed(cfg, 0)
+        bed = make_tire_bed(cfg, args.repeat)
         print(f"{tag}tire bed: {len(bed.radii)} grains, {len(bed.bond_pairs)} bonds [{time.perf_counter() - t0:.0f} s]",
               flush=True)
         for load, slip in args.tire:
             with tempfile.TemporaryDirectory() as d:
-                s = run_tire_test(cfg, bed, load, slip, 0, d, progress=False)
+                s = run_tire_test(cfg, bed, load, slip, args.repeat, d, progress=False)
             print(f"{tag}tire Fz={load:.0f} N s={slip:.2f}: h0 {s['sinkage_m'] * 1e3:5.1f} mm  mu_eq {s['mu_eq']:.3f}  "
                   f"lambda {s['rebound_ratio']:.2f}  Rx {s['motion_resistance_N']:.0f} N  Fz_DEM "
                   f"{s['vertical_force_N']:.0f} N  steady {s['steady']}  bonds broken {s['bonds_broken']}/"
-                  f"{s['bonds_total']}  delta/R* p90 {s['overlap_ratio_p90']:.3f} max {s['overlap_ratio_max']:.3f}  "
+                  f"{s['bonds_total']} (sintered {s['bonds_sintered']})  delta/R* p90 {s['overlap_ratio_p90']:.3f} "
+                  f"max {s['overlap_ratio_max']:.3f}  "
                   f"[{s['wall_time_s']:.0f} s]", flush=True)
     if args.plate:
         t0 = time.perf_counter()
@@ -97,7 +101,8 @@ def main(argv=None):
                 s = run_plate_test(cfg, bed, radius, load, d, progress=False)
             print(f"{tag}plate r={radius:.2f} m F={load:.0f} N: z {s['sinkage_m'] * 1e3:5.1f} mm  at rest "
                   f"{s['equilibrium']}  rate {s['sinking_rate_m_s'] * 1e3:.1f} mm/s  bonds broken {s['bonds_broken']}/"
-                  f"{s['bonds_total']}  delta/R* p90 {s['overlap_ratio_p90']:.3f} max {s['overlap_ratio_max']:.3f}  "
+                  f"{s['bonds_total']} (sintered {s['bonds_sintered']})  delta/R* p90 {s['overlap_ratio_p90']:.3f} "
+                  f"max {s['overlap_ratio_max']:.3f}  "
                   f"[{s['wall_time_s']:.0f} s]", flush=True)
 
 

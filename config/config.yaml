@@ -27,6 +27,11 @@ snow:                             # the DEM snow (grains + sintered bonds)
     compressive_strength_Pa: 0.0  # crushing strength (0: bonds never fail in compression)
     damping: 0.2
     gap_tolerance: 0.05
+  pressure_sintering:             # bonds formed during a run between pressed grains (docs/calibration.md section 6)
+    pressure_Pa: 0.0              # Hertz mean contact pressure at which a pair sinters (0: off)
+    young_modulus_Pa: 4.0e+6
+    radius_ratio: 0.8
+    interval_s: 0.002             # how often pressed contacts are searched
 
 rubber:                           # tire tread (rigid body; its modulus enters the Hertz E*)
   young_modulus_Pa: 1.0e+7

@@ -165,6 +165,36 @@ properties:
             minimum: 0.0
             maximum: 1.0
             default: 0.05
+      pressure_sintering:
+        description: "Bonds formed during a plate or tire run between grains pressed together (pressure sintering); strengths, stiffness ratio and damping as snow.bonds."
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          pressure_Pa:
+            description: "Hertz mean contact pressure at which a touching pair without an intact bond sinters [Pa]; 0: off."
+            type: number
+            minimum: 0.0
+            maximum: 1.0e+10
+            default: 0.0
+          young_modulus_Pa:
+            description: "Young's modulus of a pressure-sintered bond [Pa]."
+            type: number
+            minimum: 1.0e+3
+            maximum: 1.0e+10
+            default: 4.0e+6
+          radius_ratio:
+            description: "Radius of a pressure-sintered bond as a fraction of the smaller grain radius [-]."
+            type: number
+            exclusiveMinimum: 0.0
+            maximum: 1.0
+            default: 0.8
+          interval_s:
+            description: "How often the pressed contacts are searched [s]."
+            type: number
+            exclusiveMinimum: 0.0
+            maximum: 1.0
+            default: 0.002
 
   rubber:
     description: "Tire tread (a rigid body; its modulus enters the Hertz effective modulus E*)."

@@ -8,6 +8,7 @@ import pytest
 
 from tiresnow.rigs import make_tire_bed, run_tire_test, summarize_rrd
 from tiresnow.rigs.snow import tire_geometry
+from tiresnow.rigs.tire import build_tire_simulation
 
 
 @pytest.fixture(scope="module")
@@ -98,3 +99,17 @@ def test_overlap_ratios_are_delta_over_r_star_of_touching_pairs_under_the_mask()
     assert sorted(ratios) == pytest.approx(sorted([0.001 / 0.005, 0.0016 / (0.005 / 1.5)]))
     assert len(overlap_ratios(pos, r, np.array([False, False, False, True]))) == 0  # a lone grain
     assert math.isnan(overlap_summary(pos, r, np.zeros(4, bool))["overlap_ratio_p90"])
+
+
+def test_pressure_sintering_is_switched_on_by_its_key_and_a_too_stiff_neck_is_refused_naming_it(cfg, bed):
+    """snow.pressure_sintering.pressure_Pa > 0 enables it on the rig's simulation; a neck too stiff
+    for the time step is refused when the rig is built (before any step), naming the key."""
+    sim, _, _ = build_tire_simulation(cfg, bed, 3000.0, 0.05)
+    assert sim.sintering is None  # the default: off
+    ps = {**cfg["snow"]["pressure_sintering"], "pressure_Pa": 7.5e5}
+    on = {**cfg, "snow": {**cfg["snow"], "pressure_sintering": ps}}
+    sim, _, _ = build_tire_simulation(on, bed, 3000.0, 0.05)
+    assert sim.sintering[1] == 7.5e5 and sim.sintering[0].young_modulus == ps["young_modulus_Pa"]
+    stiff = {**cfg, "snow": {**cfg["snow"], "pressure_sintering": {**ps, "young_modulus_Pa": 1e9}}}
+    with pytest.raises(ValueError, match=r"^snow\.pressure_sintering\.young_modulus_Pa = 1e\+09 .* too stiff"):
+        build_tire_simulation(stiff, bed, 3000.0, 0.05)

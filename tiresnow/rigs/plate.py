@@ -34,7 +34,8 @@ import tiresnow.dem as dem
 
 from .measure import overlap_summary
 from .probe import attach_probe, finish_run
-from .snow import PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, materials, plate_symmetric, simulation_options
+from .snow import (PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, attach_sintering, materials, plate_symmetric,
+                   simulation_options)
 
 QUARTER = 4.0  # the simulated quarter disk carries 1/4 of the load
 
@@ -88,6 +89,7 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
                                   mass=p["plate_mass_kg"] / share,
                                   inertia=(1.0, 1.0, 1.0), free=(False, False, True, False, False, False),
                                   load=ramp, damping=p["damping_N_s_m"] / share))
+    attach_sintering(sim, cfg)
     return sim, plate, share
 
 
@@ -140,7 +142,8 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
         "bed_depth_m": float(bed.height), "deep_bed": bool(bed.height > 1.5 * p["bed_depth_m"]),
         "n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
         "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
-        "bonds_total": int(len(sim.bonds_broken)), "seed": int(bed.seed),
+        "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
+        "seed": int(bed.seed),
         "sinking_rate_m_s": float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
                                   max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12)),
     }

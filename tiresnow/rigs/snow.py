@@ -49,6 +49,32 @@ def bond_model(cfg) -> BondModel | None:
                      gap_tolerance=b["gap_tolerance"])
 
 
+def sintering_model(cfg) -> BondModel | None:
+    """The bond that pressed grains sinter into during a run (``snow.pressure_sintering``; None
+    when its ``pressure_Pa`` is 0): its own modulus and radius ratio, the rest as ``snow.bonds``."""
+    ps, b = cfg["snow"]["pressure_sintering"], cfg["snow"]["bonds"]
+    if ps["pressure_Pa"] == 0:
+        return None
+    return BondModel(young_modulus=ps["young_modulus_Pa"], stiffness_ratio=b["stiffness_ratio"],
+                     radius_ratio=ps["radius_ratio"], tensile_strength=b["tensile_strength_Pa"],
+                     shear_strength=b["shear_strength_Pa"], compressive_strength=b["compressive_strength_Pa"],
+                     damping=b["damping"], gap_tolerance=b["gap_tolerance"])
+
+
+def attach_sintering(sim, cfg):
+    """Enable pressure sintering on a rig's simulation when the config asks for it; a neck too
+    stiff for the time step is refused naming the key."""
+    model = sintering_model(cfg)
+    if model is None:
+        return
+    ps = cfg["snow"]["pressure_sintering"]
+    try:
+        sim.enable_pressure_sintering(model, ps["pressure_Pa"], ps["interval_s"])
+    except ValueError as err:
+        raise ValueError(f"snow.pressure_sintering.young_modulus_Pa = {ps['young_modulus_Pa']:g} (with radius_ratio "
+                         f"{ps['radius_ratio']:g}) is too stiff for the time step: {err}") from None
+
+
 def materials(cfg):
     """``(materials, interactions)`` for :class:`tiresnow.dem.Simulation` (indices as above)."""
     snow = snow_material(cfg)

@@ -45,7 +45,8 @@ import tiresnow.dem as dem
 
 from .measure import detect_steady, overlap_summary, rut_height
 from .probe import attach_probe, finish_run
-from .snow import RUBBER, SNOW, STEEL, SYMMETRY, materials, simulation_options, tire_geometry, tire_symmetric
+from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, simulation_options, tire_geometry,
+                   tire_symmetric)
 
 HALF = 2.0  # the simulated half tire carries Fz / 2
 RAMP_S = 0.02
@@ -116,6 +117,7 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
                                   position=(start_x(cfg), y0, z0), material=RUBBER, mass=m,
                                   inertia=(inertia,) * 3, free=(False, False, True, False, False, False),
                                   load=load, velocity=vel, damping=t["damping_N_s_m"] / share))
+    attach_sintering(sim, cfg)
     return sim, tire, share
 
 
@@ -191,7 +193,8 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
         summary[_std_name(key)] = std
     summary.update({"n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
                     "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
-                    "bonds_total": int(len(sim.bonds_broken)), "radius_m": float(r), "width_m": float(b),
+                    "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
+                    "radius_m": float(r), "width_m": float(b),
                     "seed": int(bed.seed), "surface_m": float(surface)})
     c = sim.body(tire).position
     h0 = min(max(surface - low(sim), 0.0), r)
