@@ -1,8 +1,8 @@
 """What pressure sintering costs a tire run: the same run, blocks of steps with and without it.
 
-Builds the tire rig for the pressure-sintered snow (config/snow/pressure_sintered.yaml; 5 kN,
-5 % slip, repeat-0 bed), drives it to mid-run, then times blocks of ``--block`` steps alternately
-with the sintering search on and off (best of ``--repeats`` each, one thread) and prints both
+Builds the tire rig for the default (pressure-sintered) snow (5 kN, 5 % slip, repeat-0 bed),
+drives it to mid-run, then times blocks of ``--block`` steps alternately with the sintering
+search on and off (best of ``--repeats`` each, one thread) and prints both
 rates and the overhead. Interleaving on one state keeps the machine's drift out of the ratio.
 
     python benchmarks/sintering_cost.py [--block 620] [--repeats 3]
@@ -12,15 +12,12 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
 import numba
 
 from tiresnow.config import load_config
 from tiresnow.rigs import make_tire_bed
 from tiresnow.rigs.tire import build_tire_simulation
-
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def main(argv=None):
@@ -31,7 +28,7 @@ def main(argv=None):
     if args.block < 1 or args.repeats < 1:
         ap.error("--block and --repeats must be >= 1")
     numba.set_num_threads(1)
-    cfg = load_config(ROOT / "config/config.yaml", ROOT / "config/snow/pressure_sintered.yaml")
+    cfg = load_config()
     bed = make_tire_bed(cfg, 0)
     sim, _, _ = build_tire_simulation(cfg, bed, 5000.0, 0.05)
     sinter = next(o for o in sim._observers if o[0].__name__ == "sinter")

@@ -19,7 +19,7 @@ snow:                             # the DEM snow (grains + sintered bonds)
   sinter_strength_Pa: 0.0         # neck strength of a crushed contact (0, or < yield_pressure_Pa)
   bonds:                          # parallel (sintered) bonds glued when the bed is made
     enabled: true
-    young_modulus_Pa: 1.5e+6
+    young_modulus_Pa: 1.2e+6       # as glued; pressed contacts then sinter (pressure_sintering below)
     stiffness_ratio: 2.5
     radius_ratio: 0.5
     tensile_strength_Pa: 5.0e+5
@@ -28,7 +28,7 @@ snow:                             # the DEM snow (grains + sintered bonds)
     damping: 0.2
     gap_tolerance: 0.05
   pressure_sintering:             # bonds formed during a run between pressed grains (docs/calibration.md section 6)
-    pressure_Pa: 0.0              # Hertz mean contact pressure at which a pair sinters (0: off)
+    pressure_Pa: 7.5e+5           # Hertz mean contact pressure at which a pair sinters (0: off); delta/R* ~ 0.1
     young_modulus_Pa: 4.0e+6
     radius_ratio: 0.8
     interval_s: 0.002             # how often pressed contacts are searched
@@ -41,7 +41,7 @@ steel:                            # the Bekker plate
   poisson_ratio: 0.3
 
 contact:                          # pair properties (override the geometric-mean mixing)
-  snow_rubber: {restitution: 0.3, friction: 0.6, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
+  snow_rubber: {restitution: 0.3, friction: 0.45, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
   snow_steel:  {restitution: 0.3, friction: 0.3, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
 
 plate_test:                       # Bekker flat-plate test (paper §2.3.1)

@@ -122,7 +122,7 @@ properties:
             type: number
             minimum: 1.0e+3
             maximum: 1.0e+10
-            default: 1.5e+6
+            default: 1.2e+6
           stiffness_ratio:
             description: "Bond normal-to-shear stiffness ratio [-]."
             type: number
@@ -176,7 +176,7 @@ properties:
             type: number
             minimum: 0.0
             maximum: 1.0e+10
-            default: 0.0
+            default: 7.5e+5
           young_modulus_Pa:
             description: "Young's modulus of a pressure-sintered bond [Pa]."
             type: number
@@ -242,7 +242,7 @@ properties:
     properties:
       snow_rubber:
         $ref: "#/$defs/pair"
-        default: {restitution: 0.3, friction: 0.6, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
+        default: {restitution: 0.3, friction: 0.45, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
       snow_steel:
         $ref: "#/$defs/pair"
         default: {restitution: 0.3, friction: 0.3, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}

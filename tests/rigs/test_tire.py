@@ -101,15 +101,16 @@ def test_overlap_ratios_are_delta_over_r_star_of_touching_pairs_under_the_mask()
     assert math.isnan(overlap_summary(pos, r, np.zeros(4, bool))["overlap_ratio_p90"])
 
 
-def test_pressure_sintering_is_switched_on_by_its_key_and_a_too_stiff_neck_is_refused_naming_it(cfg, bed):
-    """snow.pressure_sintering.pressure_Pa > 0 enables it on the rig's simulation; a neck too stiff
-    for the time step is refused when the rig is built (before any step), naming the key."""
+def test_pressure_sintering_follows_its_key_and_a_too_stiff_neck_is_refused_naming_it(cfg, bed):
+    """snow.pressure_sintering.pressure_Pa > 0 (the default) enables it on the rig's simulation,
+    0 switches it off; a neck too stiff for the time step is refused when the rig is built (before
+    any step), naming the key."""
+    ps = cfg["snow"]["pressure_sintering"]
     sim, _, _ = build_tire_simulation(cfg, bed, 3000.0, 0.05)
-    assert sim.sintering is None  # the default: off
-    ps = {**cfg["snow"]["pressure_sintering"], "pressure_Pa": 7.5e5}
-    on = {**cfg, "snow": {**cfg["snow"], "pressure_sintering": ps}}
-    sim, _, _ = build_tire_simulation(on, bed, 3000.0, 0.05)
-    assert sim.sintering[1] == 7.5e5 and sim.sintering[0].young_modulus == ps["young_modulus_Pa"]
+    assert sim.sintering[1] == ps["pressure_Pa"] > 0 and sim.sintering[0].young_modulus == ps["young_modulus_Pa"]
+    off = {**cfg, "snow": {**cfg["snow"], "pressure_sintering": {**ps, "pressure_Pa": 0.0}}}
+    sim, _, _ = build_tire_simulation(off, bed, 3000.0, 0.05)
+    assert sim.sintering is None
     stiff = {**cfg, "snow": {**cfg["snow"], "pressure_sintering": {**ps, "young_modulus_Pa": 1e9}}}
     with pytest.raises(ValueError, match=r"^snow\.pressure_sintering\.young_modulus_Pa = 1e\+09 .* too stiff"):
         build_tire_simulation(stiff, bed, 3000.0, 0.05)
