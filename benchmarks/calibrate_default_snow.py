@@ -58,8 +58,8 @@ def main(argv=None):
     t = time.perf_counter()
     cfg = load_config()
     if not args.quick:
-        plate_runs(load_config(overrides={"snow": {"bonds": {"enabled": False}, "pressure_sintering": {"pressure_Pa": 0.0}}}),
-                   "cohesion only", [1000.0])
+        no_bonds = {"snow": {"bonds": {"enabled": False}, "pressure_sintering": {"pressure_Pa": 0.0}}}
+        plate_runs(load_config(overrides=no_bonds), "cohesion only", [1000.0])
     plate_runs(cfg, "default snow", [1000.0] if args.quick else [1000.0, 5000.0])
     cells = [(3000.0, 0.05)] if args.quick else [(3000.0, 0.05), (5000.0, 0.05), (3000.0, 0.15)]
     tire_runs(cfg, cells)

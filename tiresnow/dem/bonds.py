@@ -102,12 +102,17 @@ class BondModel:
                 raise ValueError(f"BondModel.{key} must be {allowed.get(key, '> 0')}, got {value!r}")
 
 
-def find_bond_pairs(positions, radii, gap_tolerance, start, nbr):
-    """Pairs (i, j) of the neighbour list whose surface gap < gap_tolerance * min(r_i, r_j)."""
+def _listed_pairs(positions, radii, start, nbr):
+    """(rows, cols, gap) of every pair of the neighbour list: gap = |x_j - x_i| - r_i - r_j [m]."""
     rows = np.repeat(np.arange(len(radii)), np.diff(start))
     cols = nbr[: len(rows)]
-    d = np.linalg.norm(positions[cols] - positions[rows], axis=1)
-    gap = d - radii[rows] - radii[cols]
+    gap = np.linalg.norm(positions[cols] - positions[rows], axis=1) - radii[rows] - radii[cols]
+    return rows, cols, gap
+
+
+def find_bond_pairs(positions, radii, gap_tolerance, start, nbr):
+    """Pairs (i, j) of the neighbour list whose surface gap < gap_tolerance * min(r_i, r_j)."""
+    rows, cols, gap = _listed_pairs(positions, radii, start, nbr)
     keep = gap < gap_tolerance * np.minimum(radii[rows], radii[cols])
     return np.stack([rows[keep], cols[keep]], axis=1).astype(np.int64)
 
@@ -150,12 +155,10 @@ def pressed_pairs(positions, radii, materials_index, e_eff, start, nbr, min_pres
     (the elastic Hertz estimate; ``e_eff`` is the (M, M) table of E*). A pair whose bond broke may
     sinter again. Returns an (K, 2) int64 array.
     """
-    rows = np.repeat(np.arange(len(radii)), np.diff(start))
-    cols = nbr[: len(rows)]
+    rows, cols, gap = _listed_pairs(positions, radii, start, nbr)
+    touching = gap < 0
+    rows, cols, delta = rows[touching], cols[touching], -gap[touching]
     ri, rj = radii[rows], radii[cols]
-    delta = ri + rj - np.linalg.norm(positions[cols] - positions[rows], axis=1)
-    touching = delta > 0
-    rows, cols, ri, rj, delta = rows[touching], cols[touching], ri[touching], rj[touching], delta[touching]
     p_mean = 4.0 * e_eff[materials_index[rows], materials_index[cols]] / (3.0 * math.pi) * np.sqrt(
         delta * (ri + rj) / (ri * rj))
     hot = p_mean >= min_pressure

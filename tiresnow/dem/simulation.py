@@ -312,11 +312,9 @@ class Simulation:
         of a sane run), omega_bond,max the stiffest bond oscillator (velocity Verlet needs
         omega dt < 2; a factor 2 is kept as margin).
         """
-        return min(self.rayleigh_timestep(), self._bond_limit())
-
-    def _bond_limit(self):
         sinter = None if self.sintering is None else self.sintering[0]
-        return bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii, sinter)
+        return min(self.rayleigh_timestep(),
+                   bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii, sinter))
 
     def _check_dt(self, dt):
         limit = self.stable_timestep()

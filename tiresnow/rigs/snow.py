@@ -16,6 +16,7 @@ Fidelity floors (coarse-graining may not go below them; :func:`check_fidelity`):
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 from tiresnow.dem import BondModel, Material
 from tiresnow.dem.packing import Bed, pack_bed
@@ -38,10 +39,9 @@ def snow_material(cfg) -> Material:
                     yield_pressure=s["yield_pressure_Pa"], sinter_strength=s["sinter_strength_Pa"])
 
 
-def bond_model(cfg) -> BondModel | None:
+def _bed_bond(cfg) -> BondModel:
+    """The bond of ``snow.bonds`` (whether or not the bed glues it)."""
     b = cfg["snow"]["bonds"]
-    if not b["enabled"]:
-        return None
     return BondModel(young_modulus=b["young_modulus_Pa"], stiffness_ratio=b["stiffness_ratio"],
                      radius_ratio=b["radius_ratio"], tensile_strength=b["tensile_strength_Pa"],
                      shear_strength=b["shear_strength_Pa"],
@@ -49,16 +49,18 @@ def bond_model(cfg) -> BondModel | None:
                      gap_tolerance=b["gap_tolerance"])
 
 
+def bond_model(cfg) -> BondModel | None:
+    """The bond glued when the bed is made (None when ``snow.bonds.enabled`` is false)."""
+    return _bed_bond(cfg) if cfg["snow"]["bonds"]["enabled"] else None
+
+
 def sintering_model(cfg) -> BondModel | None:
     """The bond that pressed grains sinter into during a run (``snow.pressure_sintering``; None
     when its ``pressure_Pa`` is 0): its own modulus and radius ratio, the rest as ``snow.bonds``."""
-    ps, b = cfg["snow"]["pressure_sintering"], cfg["snow"]["bonds"]
+    ps = cfg["snow"]["pressure_sintering"]
     if ps["pressure_Pa"] == 0:
         return None
-    return BondModel(young_modulus=ps["young_modulus_Pa"], stiffness_ratio=b["stiffness_ratio"],
-                     radius_ratio=ps["radius_ratio"], tensile_strength=b["tensile_strength_Pa"],
-                     shear_strength=b["shear_strength_Pa"], compressive_strength=b["compressive_strength_Pa"],
-                     damping=b["damping"], gap_tolerance=b["gap_tolerance"])
+    return replace(_bed_bond(cfg), young_modulus=ps["young_modulus_Pa"], radius_ratio=ps["radius_ratio"])
 
 
 def attach_sintering(sim, cfg):
