@@ -2,7 +2,7 @@
 
     python docs/make_model_figures.py
 
-Illustrative SI snow (not fitted): n = 1.2 (the load scaling of the paper's medians, REFERENCE.md §5),
+Illustrative SI snow (not fitted): n = 1.2 (the load scaling of the paper's medians, docs/paper.md §7),
 k_c = 1.0e6 N/m^2.2, k_phi = 1.56e7 N/m^3.2, giving ~25 mm sinkage at 4 kN on a 205/55R16;
 Janosi–Hanamoto c = 1 kPa, phi = 20°, K = 20 mm. The workflow redraws it with fitted values later.
 """

@@ -49,7 +49,7 @@ def test_power_law_noisy_recovery_and_intervals():
 
 
 def test_paper_formula_does_not_give_millimetres():
-    # REFERENCE.md §5: 3000^0.55 = exp(0.55 ln 3000) = exp(4.4035) = 81.74;
+    # docs/paper.md §5: 3000^0.55 = exp(0.55 ln 3000) = exp(4.4035) = 81.74;
     # 0.021 * 81.74 * (1 - 0.12 * 0.05) = 1.7165 * 0.994 = 1.706 -- not the 23.4 mm median in m or mm
     p = PAPER_POWER_LAW
     assert p["a"] * 3000 ** p["b"] * (1 - p["c"] * 0.05) == pytest.approx(1.7062, rel=1e-4)

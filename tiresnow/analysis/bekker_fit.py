@@ -1,6 +1,6 @@
 """Bekker regression: k_c, k_phi, n jointly from plate-sinkage tests of two or more plate sizes.
 
-Model for a circular plate of radius r [m] under load F [N] (REFERENCE.md §1), fitted in the
+Model for a circular plate of radius r [m] under load F [N] (docs/paper.md §1), fitted in the
 measured quantity, the sinkage z [m]:
 
     z = ( F / (pi r^2 (k_c/r + k_phi)) )^(1/n)

@@ -1,4 +1,4 @@
-"""The study's figures, the paper's kinds (Gu et al. 2025; REFERENCE.md), from the study tables.
+"""The study's figures, the paper's kinds (Gu et al. 2025; docs/paper.md), from the study tables.
 
 Each function takes tables (pandas, SI, unit-suffixed columns, as built by
 :mod:`tiresnow.analysis.study`) and returns a :class:`matplotlib.figure.Figure` built without

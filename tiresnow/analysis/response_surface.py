@@ -1,4 +1,4 @@
-"""Response surfaces of steady sinkage on load and slip (paper §3.1; REFERENCE.md §5).
+"""Response surfaces of steady sinkage on load and slip (paper §3.1; docs/paper.md §5).
 
 1. The paper's power law, by nonlinear least squares (scipy curve_fit):
 
@@ -6,7 +6,7 @@
 
    with standard errors, t intervals, p-values (H0: parameter = 0), R², adjusted R², and predictions
    with confidence and prediction intervals by the delta method. The paper reports a = 0.021,
-   b = 0.55, c = 0.12 with unstated units; they do not reproduce its own medians (REFERENCE.md §5).
+   b = 0.55, c = 0.12 with unstated units; they do not reproduce its own medians (docs/paper.md §7).
 
 2. The full second-order polynomial by statsmodels OLS (formula API):
 

@@ -1,6 +1,6 @@
 """Terramechanics of a tire on snow: every model the study compares, in SI units.
 
-Notation follows ``REFERENCE.md`` (the paper's own letters differ and mix mm with m): sinkage h0 (z0)
+Notation follows ``docs/paper.md`` (the paper's own letters differ and mix mm with m): sinkage h0 (z0)
 [m], rear height h1 = λ h0, entry/exit angles theta_f/theta_r [rad] from the downward vertical
 (+ forward), radius R and width B [m], Bekker k_c [N/m^(n+1)], k_phi [N/m^(n+2)], n [-], forces [N],
 slip s = (omega R - v)/v. Knows nothing of DEM or workflows.

@@ -1,6 +1,6 @@
 """Bekker pressure–sinkage law for snow and the plate-sinkage test.
 
-    p(z) = (k_c / b + k_phi) * z**n                                   (REFERENCE.md §1)
+    p(z) = (k_c / b + k_phi) * z**n                                   (docs/paper.md §1)
 
 p pressure [Pa], z sinkage [m], b the smaller dimension of the loaded area [m] (a circular plate's
 radius, a rectangular plate's shorter side, a tire's width), k_c cohesive modulus [N/m^(n+1)],

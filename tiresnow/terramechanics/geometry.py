@@ -1,4 +1,4 @@
-"""Slip, tire size codes and the contact geometry of a rigid wheel in snow (REFERENCE.md §2–§3).
+"""Slip, tire size codes and the contact geometry of a rigid wheel in snow (docs/paper.md §2–§3).
 
 Angles θ are measured from the downward vertical through the wheel centre, positive forward.
 """

@@ -1,5 +1,5 @@
 """The paper's improved model: Bekker stress over the whole contact -theta_r <= θ <= theta_f
-(paper §2.2.3 "Adaptation of the Brush Model"; REFERENCE.md §3, §4c).
+(paper §2.2.3 "Adaptation of the Brush Model"; docs/paper.md §3, §4c).
 
     theta_f = arccos((R - h0)/R),  theta_r = arccos((R - h1)/R),  h1 = λ h0,  λ in [0, 1]
     z(θ) = R (cos θ - cos theta_f)

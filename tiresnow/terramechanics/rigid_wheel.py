@@ -1,4 +1,4 @@
-"""Classical rigid wheel on snow (Bekker/Wong): front contact only, 0 <= θ <= theta_f (REFERENCE.md §4a).
+"""Classical rigid wheel on snow (Bekker/Wong): front contact only, 0 <= θ <= theta_f (docs/paper.md §4a).
 
     sigma(θ) = (k_c/B + k_phi) R^n (cos θ - cos theta_f)^n,     theta_f = arccos(1 - z0/R)
     Fz = R B ∫_0^theta_f [sigma cos θ + tau sin θ] dθ,   Rx = R B ∫_0^theta_f sigma sin θ dθ

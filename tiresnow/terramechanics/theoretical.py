@@ -1,4 +1,4 @@
-"""Theoretical sinkage with the mean-pressure correction epsilon (paper §2.2.3; REFERENCE.md §4b).
+"""Theoretical sinkage with the mean-pressure correction epsilon (paper §2.2.3; docs/paper.md §4b).
 
 The contact is approximated as a rectangle of area S = R B theta_f, theta_f = arccos(1 - z0/R), the
 mean pressure is p_mean = Fz / S and epsilon = sigma_0 / p_mean relates it to the peak Bekker pressure

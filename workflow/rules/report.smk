@@ -127,7 +127,7 @@ rule plot_response_surface:
 
 rule summarize:
     """results/{run}/summary.md: what ran, what was left out, the fits, and the paper's reported
-    numbers (REFERENCE.md section 5) beside ours."""
+    numbers (docs/paper.md §5) beside ours."""
     input:
         plates=f"{RDIR}/calibration/plate_runs.csv",
         bekker=f"{RDIR}/calibration/bekker.json",
