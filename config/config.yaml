@@ -78,6 +78,10 @@ tire_test:                        # tire driven over the snow bed (paper §2.3.2
   drop_time_s: 0.1                # settle under the dead load before driving (at rest after 0.06 s, measured)
   travel_m: 0.45                  # distance driven (steady window detected inside it)
   steady_window_s: 0.1
+  steady_drift_fraction: 0.03     # steady: sinkage drift over the window <= max(3 % of its mean, ...
+  steady_drift_grain_fraction: 0.1   # ... 0.1 grain radius): 0.7 mm here, below the paper's 2-3 mm slip effect
+  inflation_pressure_Pa: 2.2e+5   # the tire's inflation pressure: Wong's rigid-mode check only
+  carcass_pressure_Pa: 0.0        # carcass stiffness pressure (0: conservative)
   seed: 100
 
 dem:

@@ -444,6 +444,30 @@ properties:
         exclusiveMinimum: 0.0
         maximum: 10.0
         default: 0.1
+      steady_drift_fraction:
+        description: "Steady state: the sinkage may drift (least-squares slope x window) by at most this fraction of its mean, or steady_drift_grain_fraction of a grain radius, whichever is larger [-] (matched to the paper's 2-3 mm slip effect)."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 0.5
+        default: 0.03
+      steady_drift_grain_fraction:
+        description: "Steady state: the drift floor as a fraction of the grain radius [-] (see steady_drift_fraction)."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 2.0
+        default: 0.1
+      inflation_pressure_Pa:
+        description: "Inflation pressure p_i of the tire the rigid wheel stands for [Pa]; enters only Wong's rigid-mode check (ground pressure under the rigid wheel < p_i + carcass pressure)."
+        type: number
+        minimum: 0.0
+        maximum: 2.0e+6
+        default: 2.2e+5
+      carcass_pressure_Pa:
+        description: "Carcass stiffness pressure p_c of that tire [Pa] (Wong's rigid-mode check; 0 is the conservative choice)."
+        type: number
+        minimum: 0.0
+        maximum: 1.0e+6
+        default: 0.0
       seed:
         description: "Packing seed of repeat 0's tire bed [-]."
         type: integer

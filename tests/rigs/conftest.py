@@ -12,8 +12,8 @@ def small_config(**overrides):
         "plate_test": {"radii_m": [0.07, 0.1], "loads_N": [500, 1000], "bed_length_m": 0.36,
                        "bed_width_m": 0.36, "bed_depth_m": 0.085, "max_time_s": 0.6, "load_ramp_s": 0.1,
                        "symmetry": "quarter"},
-        "tire_test": {"loads_N": [3000, 5000], "slips": [0.05, 0.1], "repeats": 2, "bed_length_m": 0.85,
-                      "bed_width_m": 0.3, "bed_depth_m": 0.085, "drop_time_s": 0.1, "travel_m": 0.3,
+        "tire_test": {"loads_N": [3000, 5000], "slips": [0.05, 0.1], "repeats": 2, "bed_length_m": 1.0,
+                      "bed_width_m": 0.3, "bed_depth_m": 0.085, "drop_time_s": 0.1, "travel_m": 0.45,
                       "steady_window_s": 0.04, "symmetry": "half"},
         "recording": {"frame_interval_s": 0.02, "max_particles": 500},
     }

@@ -1,4 +1,4 @@
-"""Tire rig: steady state, force balance, lambda range, and the rig on a rigid floor."""
+"""Tire rig: steady state, the load through the bed, coefficients, λ on steady snow, the rig on a rigid floor."""
 
 import math
 
@@ -22,24 +22,47 @@ def run(cfg, bed, tmp_path_factory):
     return run_tire_test(cfg, bed, 3000.0, 0.1, 0, d, progress=False), d
 
 
-def test_steady_state_is_detected_and_carries_the_load(run):
+def test_the_bed_passes_the_tire_load_to_its_walls(run):
+    """Newton's third law through the bed: in steady state the walls carry the bed's weight plus
+    the tire's vertical force. The wall reactions are summed independently of the tire's contact
+    force, so a wrong force reduction, share factor or a bed that does not carry the load fails."""
     s, _ = run
     assert s["steady"]
-    assert s["vertical_force_N"] == pytest.approx(3000.0, rel=0.03)
+    assert s["support_force_N"] == pytest.approx(s["vertical_force_N"], rel=0.05)
     assert 0 < s["sinkage_m"] < 0.5 * 0.085
-    assert 0.0 <= s["rebound_ratio"] <= 1.0
-    # Fx = traction - motion resistance, by construction of the split
+    assert abs(s["sinkage_drift_m"]) < s["sinkage_drift_tolerance_m"]
+
+
+def test_coefficients_are_the_forces_per_unit_load(run):
+    s, _ = run
+    # Fx = traction - motion resistance, by construction of the split; the coefficients follow
     assert s["longitudinal_force_N"] == pytest.approx(s["traction_N"] - s["motion_resistance_N"], rel=1e-6, abs=1e-6)
+    fz = s["vertical_force_N"]
+    assert s["gross_thrust_coefficient"] == pytest.approx(s["traction_N"] / fz, rel=0.02)
+    assert s["net_traction_coefficient"] == pytest.approx(s["longitudinal_force_N"] / fz, rel=0.05, abs=0.005)
+    assert s["motion_resistance_coefficient"] == pytest.approx(s["motion_resistance_N"] / fz, rel=0.02)
+    assert s["net_traction_coefficient"] < s["gross_thrust_coefficient"]  # the snow resists: Rx > 0
+
+
+def test_lambda_is_read_on_steady_snow_behind_the_drop(run, cfg):
+    """λ comes from stations the tire drove over after steady driving began (never the drop
+    dent); read without clipping, it must lie in [0, 1]: a rut above the undisturbed snow or
+    below the tire's lowest point would show here."""
+    s, _ = run
+    r, _ = tire_geometry(cfg)
+    lf = math.sqrt(2 * r * s["sinkage_m"] - s["sinkage_m"] ** 2)
+    lo, hi = s["rut_stations_m"]
+    assert lo > 0.6 * r + lf and hi > lo + 4 * cfg["snow"]["particle_radius_m"] and s["rut_columns"] >= 6
+    assert 0.0 <= s["rebound_ratio"] <= 1.0
 
 
 def test_time_series_and_recording(run):
     s, d = run
     ts = pd.read_csv(d / "timeseries.csv")
     for col in ("time_s", "x_m", "sinkage_m", "vertical_force_N", "longitudinal_force_N", "motion_resistance_N",
-                "traction_N", "torque_Nm", "mu_eq", "h1_m", "rebound_ratio"):
+                "traction_N", "torque_Nm", "mu_eq", "net_traction_coefficient", "support_force_N", "h1_m",
+                "rebound_ratio"):
         assert col in ts.columns
-    lam = ts["rebound_ratio"].dropna()
-    assert ((lam >= 0) & (lam <= 1)).all()
     # the tire moved at the prescribed ground speed once driving
     drive = ts[ts["time_s"] > 0.15]
     v = np.diff(drive["x_m"]) / np.diff(drive["time_s"])
@@ -54,7 +77,8 @@ def test_rigid_floor_gives_no_sinkage_and_mu_eq_equal_to_the_friction(cfg, bed, 
     traction is the Coulomb limit: mu_eq = mu(snow-rubber); the sinkage is only the Hertz overlap."""
     s = run_tire_test(cfg, bed, 3000.0, 1.0, 0, tmp_path, progress=False, rigid_bed=True)
     mu = cfg["contact"]["snow_rubber"]["friction"]
-    assert abs(s["sinkage_m"]) < 0.2 * cfg["snow"]["particle_radius_m"]
+    # the zero is the mean of the column maxima, so the tire rests on the roughness: within 0.3 r
+    assert abs(s["sinkage_m"]) < 0.3 * cfg["snow"]["particle_radius_m"]
     assert s["mu_eq"] == pytest.approx(mu, rel=0.05)
     assert s["vertical_force_N"] == pytest.approx(3000.0, rel=0.03)
 

@@ -1,5 +1,5 @@
-"""Measurements from particles and time series: rut height behind a tire, steady state, grain
-overlaps under a load."""
+"""Measurements from particles and time series: rut height behind a tire and at fixed bed stations,
+steady state and its drift, the plate's sinkage zero, grain overlaps under a load."""
 
 from __future__ import annotations
 
@@ -7,24 +7,78 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 
-def rut_height(positions, radii, x_center, radius, track_half_width, bin_width):
-    """Height [m] of the snow surface behind a tire: the median, over square columns
-    ``bin_width`` wide, of the highest grain top in each column, in the window
-    x in [x_c - R, x_c - 0.4 R] and |y| < ``track_half_width`` (y = 0 is the tire's mid-plane).
-    Behind 0.4 R the tire's own surface is more than 0.083 R above its lowest point, so the
-    window sees the free (compacted or rebounded) rut surface; the median over columns keeps a
-    single grain thrown up on the rut (or the rut's raised edges) from setting it. NaN if empty."""
+def _column_tops(positions, radii, x_lo, x_hi, track_half_width, bin_width):
+    """Highest grain top [m] in each square column ``bin_width`` wide of the window
+    x in (x_lo, x_hi), |y| < ``track_half_width`` (y = 0 on the tire's mid-plane); empty if none."""
     x, y = positions[:, 0], positions[:, 1]
-    sel = (x > x_center - radius) & (x < x_center - 0.4 * radius) & (np.abs(y) < track_half_width)
+    sel = (x > x_lo) & (x < x_hi) & (np.abs(y) < track_half_width)
     if not sel.any():
-        return float("nan")
+        return np.zeros(0)
     top = positions[sel, 2] + radii[sel]
-    i = np.floor((x[sel] - (x_center - radius)) / bin_width).astype(np.int64)
+    i = np.floor((x[sel] - x_lo) / bin_width).astype(np.int64)
     j = np.floor((y[sel] + track_half_width) / bin_width).astype(np.int64)
     key = i * (int(j.max()) + 1) + j
     highest = np.full(int(key.max()) + 1, -np.inf)
     np.maximum.at(highest, key, top)
-    return float(np.median(highest[np.isfinite(highest)]))
+    return highest[np.isfinite(highest)]
+
+
+def rut_height(positions, radii, x_center, radius, track_half_width, bin_width):
+    """Height [m] of the snow surface just behind a tire: the median, over square columns
+    ``bin_width`` wide, of the highest grain top in each column, in the window
+    x in [x_c - R, x_c - 0.4 R] and |y| < ``track_half_width`` (y = 0 is the tire's mid-plane).
+    Behind 0.4 R the tire's own surface is more than 0.083 R above its lowest point, so the
+    window sees the free (compacted or rebounded) rut surface; the median over columns keeps a
+    single grain thrown up on the rut (or the rut's raised edges) from setting it. NaN if empty.
+
+    This trailing window moves with the tire: early in a run it lies on the dent the drop left
+    and on snow loaded before the drive was steady, so the study's λ is read at fixed stations
+    instead (:func:`rut_at_stations`); this one feeds the time series only."""
+    tops = _column_tops(positions, radii, x_center - radius, x_center - 0.4 * radius, track_half_width, bin_width)
+    return float(np.median(tops)) if len(tops) else float("nan")
+
+
+def station_window(x_steady_start, x_end, contact_front):
+    """(x_lo, x_hi) [m] of the bed stations on which a steady rut can be read at the end of a run.
+
+    A station x carries snow the tire drove over in steady state when the front of the contact
+    (``contact_front`` = l_f = R sin θf ahead of the centre) reached it after steady driving began,
+    x >= x(t_s) + l_f, and the tire has left it, x <= x_end - l_f: behind l_f the tire's surface is
+    higher above its lowest point than h0 >= h1, so no station is under the tire. The drop dent
+    (around the start, x <= x_0 + l_f) and the snow loaded before t_s are never inside."""
+    return x_steady_start + contact_front, x_end - contact_front
+
+
+def rut_at_stations(positions, radii, x_lo, x_hi, track_half_width, bin_width, *, min_columns=6):
+    """Median rut surface height [m] over the columns of the stations (x_lo, x_hi) along the
+    track, and the number of columns read; NaN when fewer than ``min_columns`` columns (or
+    less than one column along x) fit the window."""
+    if x_hi - x_lo < bin_width:
+        return float("nan"), 0
+    tops = _column_tops(positions, radii, x_lo, x_hi, track_half_width, bin_width)
+    if len(tops) < min_columns:
+        return float("nan"), int(len(tops))
+    return float(np.median(tops)), int(len(tops))
+
+
+def steady_drift_tolerance(mean_signal, grain_radius, *, fraction=0.03, grain_fraction=0.1):
+    """The drift a steady sinkage may show over its window [m]: ``fraction`` of its mean or
+    ``grain_fraction`` of a grain radius, whichever is larger (3 % / 0.1 r by default: 0.7 mm for
+    7 mm grains at 20 mm sinkage, below the paper's 2-3 mm slip effect)."""
+    return max(fraction * abs(float(mean_signal)), grain_fraction * float(grain_radius))
+
+
+def window_drift(time, signal, t_start):
+    """|least-squares slope| x window length of ``signal`` over time >= ``t_start`` [signal units];
+    NaN when fewer than 3 samples."""
+    time = np.asarray(time, float)
+    signal = np.asarray(signal, float)
+    sel = (time >= t_start) & np.isfinite(signal)
+    if sel.sum() < 3:
+        return float("nan")
+    tt, ss = time[sel], signal[sel]
+    slope = np.polyfit(tt - tt.mean(), ss, 1)[0]
+    return float(abs(slope) * (tt[-1] - tt[0]))
 
 
 def detect_steady(time, signal, reference, *, start, min_window, drift_tolerance, mean_signal=None,
@@ -51,6 +105,19 @@ def detect_steady(time, signal, reference, *, start, min_window, drift_tolerance
             continue
         return float(t_s)
     return None
+
+
+def plate_first_contact(positions, radii, centre_xy, radius):
+    """Height [m] at which a flat plate of ``radius`` lowered vertically over ``centre_xy`` first
+    touches the bed: the highest grain top among the grains whose centres lie under its face. This
+    is the plate test's sinkage zero (a load cell reads its first force there); the mean of the
+    column maxima (:attr:`~tiresnow.dem.packing.Bed.surface_height`) lies below it by the surface
+    roughness. NaN if no grain lies under the plate."""
+    d = np.hypot(positions[:, 0] - centre_xy[0], positions[:, 1] - centre_xy[1])
+    under = d < radius
+    if not under.any():
+        return float("nan")
+    return float(np.max(positions[under, 2] + radii[under]))
 
 
 def overlap_ratios(positions, radii, mask):

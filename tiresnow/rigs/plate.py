@@ -1,7 +1,7 @@
 """The plate-sinkage rig: a rigid disk pressed into a snow bed by a ramped dead load.
 
-Set-up (paper §2.3.1, REFERENCE.md §1): a solid steel disk of radius a and thickness t is placed
-just above the undisturbed surface (the mean height of the bed's top grains) and loaded by a dead
+Set-up (paper §2.3.1, docs/paper.md §1): a solid steel disk of radius a and thickness t is placed
+just above the highest grain under its face (its first contact, the sinkage zero) and loaded by a dead
 load ramped linearly from 0 to F over ``load_ramp_s``; its vertical DOF is free, all others are
 held, and a load-frame damper ``damping_N_s_m`` (force -c v) keeps the light disk from rattling
 on the grains (it vanishes at rest, so the equilibrium is unchanged). The simulated bed is the paper's footprint with the disk at its centre; with
@@ -10,7 +10,10 @@ frictionless mirror walls meet, so the quarter disk carries F/4 and every force 
 the whole disk (x4). The mirror walls bias the sinkage (measured: +35 % against the full bed,
 ``benchmarks/domain_check.py``), so the default is the full bed.
 
-Measured every output interval: depth of the disk's face below the undisturbed surface z, the
+Measured every output interval: depth z of the disk's face below its first contact with the bed
+(:func:`~tiresnow.rigs.measure.plate_first_contact`: the highest grain top under the face; the
+summary's ``surface_mean_m`` is the mean of the bed's column maxima, ``zero_offset_m`` the
+difference), the
 contact force (whole disk), the disk's velocity. Equilibrium: after the ramp, over the last
 ``equilibrium_hold_s`` the disk's net sinking rate (depth change / hold time) stays below
 ``equilibrium_speed_m_s`` and the mean contact force is within ``equilibrium_force_tolerance``
@@ -32,7 +35,7 @@ import numpy as np
 
 import tiresnow.dem as dem
 
-from .measure import overlap_summary
+from .measure import overlap_summary, plate_first_contact
 from .probe import attach_probe, finish_run
 from .snow import (PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, attach_sintering, materials, plate_symmetric,
                    simulation_options)
@@ -82,15 +85,22 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
     sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
     thick = p["plate_thickness_m"]
     gap = 0.25 * cfg["snow"]["particle_radius_m"]
-    z0 = bed.surface_height + 0.5 * thick + gap
     ramp = ([0.0, p["load_ramp_s"]], [[0, 0, 0, 0, 0, 0], [0, 0, -load_N / share, 0, 0, 0]])
     centre = (0.0, 0.0) if symmetric else (0.5 * lx, 0.5 * ly)
+    z0 = plate_zero(bed, centre, radius_m) + 0.5 * thick + gap
     plate = sim.add_body(dem.disk(radius_m, thick, position=(*centre, z0), material=STEEL,
                                   mass=p["plate_mass_kg"] / share,
                                   inertia=(1.0, 1.0, 1.0), free=(False, False, True, False, False, False),
                                   load=ramp, damping=p["damping_N_s_m"] / share))
     attach_sintering(sim, cfg)
     return sim, plate, share
+
+
+def plate_zero(bed, centre_xy, radius_m):
+    """The plate's sinkage zero [m]: where its face first touches the bed (the highest grain top
+    under it), or the bed's mean surface if no grain lies under it."""
+    z = plate_first_contact(bed.positions, bed.radii, centre_xy, radius_m)
+    return z if math.isfinite(z) else bed.surface_height
 
 
 def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric=None):
@@ -103,7 +113,8 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
     out_dir.mkdir(parents=True, exist_ok=True)
     wall0 = time.perf_counter()
     sim, plate, share = build_plate_simulation(cfg, bed, radius_m, load_N, symmetric)
-    surface = bed.surface_height
+    lx, ly = bed.size
+    surface = plate_zero(bed, (0.0, 0.0) if symmetric else (0.5 * lx, 0.5 * ly), radius_m)
     half_t = 0.5 * p["plate_thickness_m"]
 
     def depth(s):
@@ -143,7 +154,8 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
         "n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
         "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
         "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
-        "seed": int(bed.seed),
+        "seed": int(bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),
+        "zero_offset_m": float(surface - bed.surface_height),
         "sinking_rate_m_s": float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
                                   max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12)),
     }

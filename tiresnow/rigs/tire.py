@@ -1,6 +1,6 @@
 """The tire rig: a rigid tire dropped on a snow bed under a dead load, then driven at a slip.
 
-Set-up (paper §2.3.2, REFERENCE.md §2-3): a rigid wheel with the tire's unloaded radius R and
+Set-up (paper §2.3.2, docs/paper.md §2-3): a rigid wheel with the tire's unloaded radius R and
 width B (ISO size code) and rounded shoulders, spinning about y, is placed just above the
 undisturbed surface near the bed's start. Phase 1 (``drop_time_s``): the dead load Fz is ramped on
 over a fifth of the drop, vertical DOF free, no motion otherwise. Phase 2: ground speed v along
@@ -15,18 +15,33 @@ default is the full width with the tire on the bed's centre line.
 Sign conventions (forces on the tire): longitudinal force Fx = total contact force along +x;
 motion resistance Rx = -(x-part of the normal contact forces) (compaction, opposes motion);
 traction = x-part of the tangential contact forces (shear, drives); Fx = traction - Rx. Driving
-torque T = -(contact torque about +y) (what the drive supplies). Equivalent friction coefficient
-mu_eq = traction / Fz (the shear the snow gives per unit load; on a rigid floor at full sliding
-it equals the tire–floor friction coefficient). Sinkage h0 = undisturbed surface - lowest point of
-the tire; h1 = rut surface behind the tire (:func:`~tiresnow.rigs.measure.rut_height`) - lowest
-point, clipped to [0, h0]; lambda = h1 / h0.
+torque T = -(contact torque about +y) (what the drive supplies). Coefficients, per unit load Fz:
+gross thrust coefficient traction / Fz (``gross_thrust_coefficient``; also ``mu_eq``, the name the
+study has used for the paper's "equivalent friction coefficient"; on a rigid floor at full sliding it
+equals the tire–floor friction coefficient), net traction (drawbar-pull) coefficient Fx / Fz =
+(traction - Rx) / Fz (``net_traction_coefficient``: what a road friction coefficient measures) and
+motion resistance coefficient Rx / Fz (``motion_resistance_coefficient``). ``support_force_N`` is the
+load the bed passes to its walls (sum of the wall reactions minus the bed's weight): in steady state
+it equals the vertical force through Newton's third law, an independent check of it.
+Sinkage h0 = undisturbed surface - lowest point of the tire. λ = h1 / h0 is read at the end of
+the run at fixed bed stations the tire drove over in steady state
+(:func:`~tiresnow.rigs.measure.station_window`: from where the contact's front was when steady
+driving began to behind where the tire stands at the end; never the drop dent), h1 = median rut
+surface there - (surface - mean steady h0); ``rebound_ratio`` is that value, not clipped, NaN with
+``rut_columns`` < 6 when the window is too short (it needs x_end - x(t_s) > 2 l_f + 4 grain radii
+of steady driving: 0.26 m at 20 mm sinkage). The time series' ``h1_m`` / ``rebound_ratio``
+columns are the trailing window (:func:`~tiresnow.rigs.measure.rut_height`, clipped to [0, h0]),
+for the viewer only; ``rebound_ratio_trailing`` is its steady-window mean.
 
 Steady state is detected, not assumed (:func:`~tiresnow.rigs.measure.detect_steady`): the
-earliest start in the driving phase after which sinkage drifts by less than max(10 % of its
-mean, half a grain radius) and the vertical force averages Fz within 3 %, over a window of at
-least ``steady_window_s``. The summary holds means and standard deviations over that window;
-``steady: false`` flags a run where none was found (its statistics then cover the last
-``steady_window_s`` and must not be read as a steady result).
+earliest start in the driving phase after which sinkage drifts (least-squares slope x window) by
+less than max(``steady_drift_fraction`` of its mean, ``steady_drift_grain_fraction`` of a grain
+radius) (:func:`~tiresnow.rigs.measure.steady_drift_tolerance`; 3 % / 0.1 r: 0.7 mm at 7 mm grains,
+below the paper's 2-3 mm slip effect) and the vertical force averages Fz within 3 %, over a window of
+at least ``steady_window_s``. The summary holds means and standard deviations over that window and
+its drift ``sinkage_drift_m`` (and the bound ``sinkage_drift_tolerance_m``); ``steady: false`` flags a
+run where none was found (its statistics then cover the last ``steady_window_s`` and must not be
+read as a steady result).
 
 Contact-model check: ``overlap_ratio_p90`` / ``overlap_ratio_max`` are delta/R* of the grain
 contacts under the contact patch (|x - x_tire| < R sin theta_f, |y - y_tire| < B/2) at the end of
@@ -43,7 +58,8 @@ import numpy as np
 
 import tiresnow.dem as dem
 
-from .measure import detect_steady, overlap_summary, rut_height
+from .measure import (detect_steady, overlap_summary, rut_at_stations, rut_height, station_window,
+                      steady_drift_tolerance, window_drift)
 from .probe import attach_probe, finish_run
 from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, simulation_options, tire_geometry,
                    tire_symmetric)
@@ -137,6 +153,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     grain = cfg["snow"]["particle_radius_m"]
     track = 0.5 * b - t["shoulder_radius_m"]  # the flat tread's half-width: the rut's floor, not its edges
     duration = t["drop_time_s"] + RAMP_S + t["travel_m"] / t["speed_m_s"]
+    weight = float(np.sum(sim.masses)) * 9.81  # the bed's own weight on its walls
 
     def low(s):
         return s.body(tire).position[2] - r
@@ -158,6 +175,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
         "traction_N": lambda s: share * s.body(tire).tangential_force[0],
         "torque_Nm": lambda s: -share * s.body(tire).contact_torque[1],
         "h1_m": h1,
+        "support_force_N": lambda s: share * (-_wall_z(s) - weight),
     }
     probe, _ = attach_probe(sim, cfg, out_dir, quantities, duration_s=duration, body=tire, body_name="tire",
                             color=(40, 40, 40),
@@ -167,15 +185,20 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     cols = probe.columns()
     fz = np.where(cols["vertical_force_N"] != 0.0, cols["vertical_force_N"], np.nan)
     cols["mu_eq"] = cols["traction_N"] / fz
+    cols["gross_thrust_coefficient"] = cols["mu_eq"]
+    cols["net_traction_coefficient"] = cols["longitudinal_force_N"] / fz
+    cols["motion_resistance_coefficient"] = cols["motion_resistance_N"] / fz
     cols["rebound_ratio"] = np.clip(cols["h1_m"] / np.where(cols["sinkage_m"] > 0, cols["sinkage_m"], np.nan), 0, 1)
     drive_start = t["drop_time_s"] + RAMP_S
     mean_z = float(np.nanmean(cols["sinkage_m"][cols["time_s"] >= drive_start])) if len(cols["time_s"]) else 0.0
+    tol = steady_drift_tolerance(mean_z, grain, fraction=t["steady_drift_fraction"],
+                                 grain_fraction=t["steady_drift_grain_fraction"])
     t_s = detect_steady(cols["time_s"], cols["sinkage_m"], load_N, start=drive_start + 0.02,
-                        min_window=t["steady_window_s"],
-                        drift_tolerance=max(0.1 * abs(mean_z), 0.5 * grain),
+                        min_window=t["steady_window_s"], drift_tolerance=tol,
                         mean_signal=cols["vertical_force_N"])
     steady = t_s is not None
-    window = cols["time_s"] >= (t_s if steady else cols["time_s"][-1] - t["steady_window_s"])
+    t_w = t_s if steady else cols["time_s"][-1] - t["steady_window_s"]
+    window = cols["time_s"] >= t_w
 
     def stat(name):
         x = cols[name][window]
@@ -183,14 +206,30 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
         return (float(x.mean()), float(x.std(ddof=1))) if len(x) > 1 else (float("nan"), float("nan"))
 
     summary = {"load_N": float(load_N), "slip": float(slip), "repeat": int(repeat), "steady": bool(steady),
-               "steady_start_s": float(t_s) if steady else float("nan")}
+               "steady_start_s": float(t_s) if steady else float("nan"),
+               "sinkage_drift_m": window_drift(cols["time_s"], cols["sinkage_m"], t_w),
+               "sinkage_drift_tolerance_m": float(tol)}
     for key, col in (("sinkage_m", "sinkage_m"), ("vertical_force_N", "vertical_force_N"),
                      ("motion_resistance_N", "motion_resistance_N"), ("traction_N", "traction_N"),
                      ("longitudinal_force_N", "longitudinal_force_N"), ("torque_Nm", "torque_Nm"),
-                     ("mu_eq", "mu_eq"), ("h1_m", "h1_m"), ("rebound_ratio", "rebound_ratio")):
+                     ("mu_eq", "mu_eq"), ("gross_thrust_coefficient", "gross_thrust_coefficient"),
+                     ("net_traction_coefficient", "net_traction_coefficient"),
+                     ("motion_resistance_coefficient", "motion_resistance_coefficient"),
+                     ("support_force_N", "support_force_N"), ("rebound_ratio_trailing", "rebound_ratio")):
         mean, std = stat(col)
         summary[key] = mean
         summary[_std_name(key)] = std
+    # λ at fixed stations the tire drove over in steady state (read on the final bed)
+    h0 = summary["sinkage_m"]
+    x_w = float(np.interp(t_w, cols["time_s"], cols["x_m"]))
+    front = math.sqrt(max(2.0 * r * h0 - h0 * h0, 0.0)) if math.isfinite(h0) else r
+    bin_w = 4 * grain
+    x_lo, x_hi = station_window(x_w, float(sim.body(tire).position[0]), front)
+    p = sim.positions - (0.0, y0, 0.0)
+    rut, n_cols = rut_at_stations(p, sim.radii, x_lo, x_hi, track, bin_w)
+    h1_st = rut - (surface - h0) if math.isfinite(rut) and h0 > 0 else float("nan")
+    summary.update({"h1_m": float(h1_st), "rebound_ratio": float(h1_st / h0) if h0 > 0 else float("nan"),
+                    "rut_stations_m": [float(x_lo), float(x_hi)], "rut_columns": int(n_cols)})
     summary.update({"n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
                     "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
                     "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
@@ -203,6 +242,12 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     summary.update(overlap_summary(sim.positions, sim.radii, under))
     finish_run(out_dir, probe, cols, summary)
     return summary
+
+
+def _wall_z(sim):
+    """Sum of the vertical forces the grains exert on the walls (planes) [N]."""
+    sim.plane_load(0)  # makes the wall loads current
+    return float(sim.wall_loads[: sim.wall_loads.shape[0] - len(sim.bodies), 2].sum())
 
 
 def _std_name(key):

@@ -1,0 +1,91 @@
+"""Rig measurements on synthetic beds and signals with known answers: λ at fixed stations, the
+steady-state drift bound, the plate's sinkage zero."""
+
+import math
+
+import numpy as np
+import pytest
+
+from tiresnow.rigs.measure import (detect_steady, plate_first_contact, rut_at_stations, rut_height, station_window,
+                                   steady_drift_tolerance, window_drift)
+
+R = 0.3  # tire radius [m]
+G = 0.005  # grain radius [m]
+SURFACE = 0.1  # undisturbed snow surface [m]
+H0 = 0.02  # steady sinkage [m]
+LAMBDA = 0.75  # steady λ: rut surface at SURFACE - (1 - λ) H0
+X0, XS, XE = 0.2, 0.32, 0.65  # tire centre at the drop, when steady driving began, at the end [m]
+
+
+def _rutted_bed():
+    """Grains on a lattice, tops following a rut profile along the track |y| < 0.08 m:
+    a deep drop dent (30 mm) around X0, snow loaded before steady driving (25 mm below the surface)
+    up to XS + l_f, the steady rut (λ = 0.75) up to the tire's rear, the tire's contact (h0 deep)
+    around XE, untouched snow ahead. The steady rut is shorter than either contaminating stretch,
+    so a window that strays onto them moves the median."""
+    lf = math.sqrt(2 * R * H0 - H0 * H0)
+    x, y = np.meshgrid(np.arange(0.0, 1.2, 2 * G), np.arange(-0.12, 0.12, 2 * G), indexing="ij")
+    x, y = x.ravel(), y.ravel()
+    depth = np.zeros_like(x)
+    track = np.abs(y) < 0.08
+    depth[track & (x < X0 + lf)] = 0.030
+    depth[track & (x >= X0 + lf) & (x < XS + lf)] = 0.025
+    depth[track & (x >= XS + lf) & (x < XE - lf)] = (1 - LAMBDA) * H0
+    depth[track & (x >= XE - lf) & (x < XE + lf)] = H0
+    top = SURFACE - depth
+    pos = np.stack([x, y, top - G], axis=1)
+    return pos, np.full(len(pos), G), lf
+
+
+def test_lambda_is_read_on_the_steady_rut_only():
+    pos, radii, lf = _rutted_bed()
+    lo, hi = station_window(XS, XE, lf)
+    assert lo == pytest.approx(XS + lf) and hi == pytest.approx(XE - lf)
+    rut, n = rut_at_stations(pos, radii, lo, hi, 0.08, 4 * G)
+    lam = (rut - (SURFACE - H0)) / H0
+    assert n >= 6
+    assert lam == pytest.approx(LAMBDA, abs=0.02)
+    # a window that starts at the drop, or reaches under the tire, reads another λ: the test can fail
+    for bad in ((X0, hi), (lo, XE + lf)):
+        r2, _ = rut_at_stations(pos, radii, *bad, 0.08, 4 * G)
+        assert abs((r2 - (SURFACE - H0)) / H0 - LAMBDA) > 0.1, bad
+    # the trailing window at the start of the steady drive lies on the pre-steady snow
+    trailing = (rut_height(pos, radii, XS, R, 0.08, 4 * G) - (SURFACE - H0)) / H0
+    assert abs(trailing - LAMBDA) > 0.1
+
+
+def test_too_short_a_station_window_gives_nan_not_a_number_from_a_few_grains():
+    pos, radii, lf = _rutted_bed()
+    rut, n = rut_at_stations(pos, radii, 0.5, 0.5 + 3 * G, 0.08, 4 * G)
+    assert math.isnan(rut) and n == 0
+
+
+def test_a_slow_drift_of_the_size_of_the_slip_effect_is_not_steady():
+    """Sinkage 20 mm drifting by 2 mm over 0.15 s (the paper's slip effect) plus grain-scale
+    noise: not steady under the drift bound (0.7 mm for 7 mm grains), steady once the drift is
+    removed; the old bound, max(10 % of the mean, half a grain) = 3.5 mm, would have passed it."""
+    rng = np.random.default_rng(0)
+    t = np.arange(0.0, 0.25, 0.002)
+    noise = 2e-4 * rng.standard_normal(t.size)
+    drifting = 0.020 + 0.002 * np.clip((t - 0.1) / 0.15, 0, 1) + noise
+    flat = 0.020 + noise
+    tol = steady_drift_tolerance(0.020, 0.007)
+    assert tol == pytest.approx(0.0007)
+    kw = dict(start=0.1, min_window=0.1, drift_tolerance=tol)
+    assert detect_steady(t, drifting, 0.0, **kw) is None
+    assert detect_steady(t, flat, 0.0, **kw) == pytest.approx(0.1)
+    assert detect_steady(t, drifting, 0.0, start=0.1, min_window=0.1, drift_tolerance=0.0035) is not None
+    assert window_drift(t, drifting, 0.1) == pytest.approx(0.002, rel=0.1)
+    assert steady_drift_tolerance(0.040, 0.007) == pytest.approx(0.0012)  # 3 % of the mean wins
+
+
+def test_plate_zero_is_where_a_flat_plate_first_touches():
+    """A flat layer of tops at 0.1 m with one grain 3 mm proud under the plate and a taller one
+    outside it: the plate's zero is the proud grain's top, not the mean and not the far grain."""
+    x, y = np.meshgrid(np.arange(0.0, 0.6, 2 * G), np.arange(0.0, 0.6, 2 * G), indexing="ij")
+    pos = np.stack([x.ravel(), y.ravel(), np.full(x.size, SURFACE - G)], axis=1)
+    pos = np.concatenate([pos, [[0.32, 0.3, SURFACE + 0.003 - G], [0.55, 0.55, SURFACE + 0.01 - G]]])
+    radii = np.full(len(pos), G)
+    assert plate_first_contact(pos, radii, (0.3, 0.3), 0.1) == pytest.approx(SURFACE + 0.003)
+    assert plate_first_contact(pos, radii, (0.3, 0.3), 0.4) == pytest.approx(SURFACE + 0.01)
+    assert math.isnan(plate_first_contact(pos, radii, (5.0, 5.0), 0.1))
