@@ -61,6 +61,8 @@ plate_test:                       # Bekker flat-plate test (paper §2.3.1)
   equilibrium_hold_s: 0.05        # for this long => equilibrium
   seed: 0
   control_deep_bed: true          # one extra run (largest load, smallest radius) on a bed twice as deep
+  bed_repeats: 3                  # plate beds of the protocol series (seeds seed + k); >= 3: Bekker bootstrap over beds
+  tire_depth_series: true         # the plate design once more on a bed of the tire bed's depth (like-for-like Bekker)
 
 tire_test:                        # tire driven over the snow bed (paper §2.3.2)
   size_code: "205/55R16"
@@ -82,6 +84,7 @@ tire_test:                        # tire driven over the snow bed (paper §2.3.2
   steady_drift_grain_fraction: 0.1   # ... 0.1 grain radius): 0.7 mm here, below the paper's 2-3 mm slip effect
   inflation_pressure_Pa: 2.2e+5   # the tire's inflation pressure: Wong's rigid-mode check only
   carcass_pressure_Pa: 0.0        # carcass stiffness pressure (0: conservative)
+  control_deep_bed: true          # one extra run (largest load, smallest slip, repeat 0) on a bed twice as deep
   seed: 100
 
 dem:
@@ -97,15 +100,19 @@ recording:
   color_by: displacement_z        # displacement_z | speed
 
 models:
-  epsilon: consistent             # mean-pressure correction: a number, or "consistent"
+  epsilon: paper                  # mean-pressure correction: "paper" (its definition at the DEM state), "consistent", or a number
+  bekker_bed: tiredepth           # Bekker law the models use: tiredepth (like for like) | standard (paper's 0.2 m bed)
   rebound_ratio_source: dem       # dem (measured lambda) | a number in [0, 1]
 
 analysis:
   confidence: 0.95                # level of every reported interval (fits, cell means, model card)
+  bekker_bootstrap: 2000          # resamples of the Bekker bootstrap over plate beds
+  plate_resolution_bias: 0.11     # plate sinkage +11 % at 6 mm grains (benchmarks/convergence.py): stated, not applied
 
 export:                           # traction-control export (model_card.json + lookup_table.csv)
   lookup_n_loads: 11              # grid points over the studied load range (no extrapolation)
   lookup_n_slips: 11              # grid points over the studied slip range
+  fit_for_use_max_rel_error: 0.25 # a model is fit for use when its largest |error| vs the DEM cells is below this
 
 figures:
   dpi: 150                        # PNG resolution [dots per inch]

@@ -348,6 +348,16 @@ properties:
         description: "Run one extra plate test (largest load, smallest radius) on a bed twice as deep, to show the floor's share."
         type: boolean
         default: true
+      bed_repeats:
+        description: "Plate beds of the paper-protocol series (seeds plate_test.seed + k), each running the whole design; >= 3 bootstraps the Bekker intervals over beds [-]."
+        type: integer
+        minimum: 1
+        maximum: 100
+        default: 3
+      tire_depth_series:
+        description: "Run the plate design once more on a bed of the tire bed's depth (tire_test.bed_depth_m): the like-for-like Bekker law the models use with models.bekker_bed = tiredepth."
+        type: boolean
+        default: true
 
   tire_test:
     description: "Tire driven over the snow bed at a dead vertical load and a fixed slip (paper 2.3.2)."
@@ -462,6 +472,10 @@ properties:
         minimum: 0.0
         maximum: 2.0e+6
         default: 2.2e+5
+      control_deep_bed:
+        description: "Run one extra tire test (largest load, smallest slip, repeat 0) on a bed twice as deep, to show the floor's share under the tire."
+        type: boolean
+        default: true
       carcass_pressure_Pa:
         description: "Carcass stiffness pressure p_c of that tire [Pa] (Wong's rigid-mode check; 0 is the conservative choice)."
         type: number
@@ -541,13 +555,23 @@ properties:
     properties:
       epsilon:
         description: >-
-          Mean-pressure correction epsilon = sigma_0 / p_mean of the theoretical model [-]: a number
-          in [1, 10], or "consistent": the value that makes it carry the classical rigid-wheel load,
-          evaluated at the median DEM steady sinkage of the study (tiresnow.terramechanics.consistent_epsilon).
+          Mean-pressure correction epsilon = sigma_0 / p_mean of the theoretical model [-]: "paper" (the
+          paper's definition evaluated at the DEM state: sigma_0 = k h^n at the median cell's measured
+          sinkage, p_mean = Fz / (R B theta_f)), "consistent" (the value that makes it carry the classical
+          rigid-wheel load at the median DEM sinkage; theoretical = classical there by construction),
+          or a number in [1, 10].
         oneOf:
+          - const: paper
           - const: consistent
           - {type: number, minimum: 1.0, maximum: 10.0}
-        default: consistent
+        default: paper
+      bekker_bed:
+        description: >-
+          Which plate series' Bekker law the models use: "tiredepth" (plates on a bed of the tire bed's
+          depth, like for like; needs plate_test.tire_depth_series) or "standard" (the paper's 0.2 m protocol).
+        type: string
+        enum: [tiredepth, standard]
+        default: tiredepth
       rebound_ratio_source:
         description: >-
           Rebound ratio lambda = h1/h0 of the improved model: "dem" (each cell's DEM-measured mean)
@@ -569,6 +593,18 @@ properties:
         minimum: 0.5
         maximum: 0.999
         default: 0.95
+      bekker_bootstrap:
+        description: "Resamples of the Bekker bootstrap over plate beds (used with >= 3 beds) [-]."
+        type: integer
+        minimum: 100
+        maximum: 100000
+        default: 2000
+      plate_resolution_bias:
+        description: "Measured relative change of plate sinkage with a finer grain (7 -> 6 mm: +0.11, benchmarks/convergence.py), stated beside the Bekker intervals, not applied [-]."
+        type: number
+        minimum: -1.0
+        maximum: 1.0
+        default: 0.11
 
   export:
     description: "Traction-control export: model_card.json and a lookup table over (Fz, s)."
@@ -588,6 +624,12 @@ properties:
         minimum: 2
         maximum: 1000
         default: 11
+      fit_for_use_max_rel_error:
+        description: "A model's sinkage or motion resistance is flagged fit for use in the export when its largest |relative error| against the DEM cells is at most this [-]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 10.0
+        default: 0.25
 
   figures:
     description: "Figure output."

@@ -192,6 +192,9 @@ def check_consistency(cfg: Mapping) -> None:
     if sn["removed_fraction"] > 0 and not sn["bonds"]["enabled"]:
         raise ConfigError("snow.removed_fraction > 0 needs snow.bonds.enabled: true (an unbonded skeleton "
                           "falls together)", "snow.removed_fraction")
+    if cfg["models"]["bekker_bed"] == "tiredepth" and not pt["tire_depth_series"]:
+        raise ConfigError("models.bekker_bed = tiredepth needs plate_test.tire_depth_series: true (or set "
+                          "models.bekker_bed: standard)", "models.bekker_bed")
     tt = cfg["tire_test"]
     try:
         tire = parse_tire_size(tt["size_code"])

@@ -1,5 +1,6 @@
 # A tiny study that CI runs end to end in a few minutes (.ci/smoke):
-# 2 plate radii x 2 loads (+ the deep-bed control), 2 loads x 2 slips x 2 repeats of the tire.
+# 2 plate radii x 2 loads on the protocol bed and on the tire-depth bed (+ the deep-bed control),
+# 2 loads x 2 slips x 2 repeats of the tire (+ its deep-bed control).
 # Large grains, small beds, short travel - but still above the rigs' fidelity floors.
 # Its numbers test the plumbing, not the snow. Keys not set here come from config/config.yaml.
 run: smoke
@@ -17,6 +18,8 @@ plate_test:
   max_time_s: 1.5                 # the small bonded bed rings longer; relaxed tolerances below: the
   equilibrium_speed_m_s: 0.005    # smoke tests the plumbing, and every fit needs >= 2 radii at rest
   equilibrium_force_tolerance: 0.05
+  bed_repeats: 1                  # one protocol bed (the default's 3 bootstrap over beds; CI keeps it small)
+  tire_depth_series: true         # + 4 runs on a bed of the tire bed's depth (the like-for-like Bekker law)
 
 tire_test:
   loads_N: [3000, 5000]           # the paper's extremes, so summary.md can put its medians beside ours
@@ -24,7 +27,8 @@ tire_test:
   repeats: 2
   bed_length_m: 1.0
   bed_width_m: 0.3
-  bed_depth_m: 0.1
+  bed_depth_m: 0.09                # differs from the plate bed's 0.1 m, so the tire-depth plate bed is its own;
+                                  # >= 6 grain diameters (0.084 m)
   travel_m: 0.45                  # fits the 1.0 m bed (the rig starts the tire 0.6 R in and needs R at the end);
                                   # 0.15 s of driving, so a steady window can be found
   steady_window_s: 0.05           # the default 0.1 s window needs a longer drive

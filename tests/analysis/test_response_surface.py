@@ -4,7 +4,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import statsmodels.api as sm
+
 from tiresnow.analysis import PAPER_POWER_LAW, fit_power_law, fit_quadratic_surface
+from tiresnow.analysis.response_surface import PHYSICAL_TERMS, cluster_sandwich
 
 LOADS = (3000.0, 4000.0, 5000.0)
 SLIPS = (0.05, 0.08, 0.10, 0.12, 0.15)
@@ -71,27 +74,59 @@ def _quadratic_table(seed=1, noise=5e-4):
 
 
 def test_quadratic_surface_exact_and_noisy():
+    """Fitted on factors coded to [-1, 1]; the physical coefficients mapped back from the coded
+    ones recover the generating polynomial exactly, and the coded design is well conditioned."""
     t, mean, beta = _quadratic_table(noise=0.0)
     fit = fit_quadratic_surface(t.assign(sinkage_m=mean))
-    assert fit.params["load_N:slip"] == pytest.approx(beta["bfs"], rel=1e-6)
-    assert fit.params["I(slip ** 2)"] == pytest.approx(beta["bss"], rel=1e-6)
+    phys = fit.physical_params
+    for name, key in zip(PHYSICAL_TERMS, ("b0", "bf", "bs", "bff", "bss", "bfs")):
+        assert phys[name] == pytest.approx(beta[key], rel=1e-6, abs=1e-12), name
+    assert fit.condition_number < 20  # raw SI units: ~1e10
     t, mean, beta = _quadratic_table()
     fit = fit_quadratic_surface(t)
-    ci = fit.result.conf_int()
-    true = dict(zip(fit.params.index, [beta[k] for k in ("b0", "bf", "bs", "bff", "bss", "bfs")]))
-    inside = sum(ci.loc[k, 0] <= v <= ci.loc[k, 1] for k, v in true.items())
+    lo = fit.physical_params - 1.97 * fit.physical_stderr
+    hi = fit.physical_params + 1.97 * fit.physical_stderr
+    true = dict(zip(PHYSICAL_TERMS, [beta[k] for k in ("b0", "bf", "bs", "bff", "bss", "bfs")]))
+    inside = sum(lo[k] <= v <= hi[k] for k, v in true.items())
     assert inside >= 5  # 6 intervals at 95 %
     resid = t.sinkage_m - fit.result.fittedvalues
     r2 = 1 - np.sum(resid**2) / np.sum((t.sinkage_m - t.sinkage_m.mean()) ** 2)
     assert fit.r_squared == pytest.approx(r2, rel=1e-10)
     assert fit.adj_r_squared == pytest.approx(1 - (1 - r2) * (225 - 1) / (225 - 6), rel=1e-10)
-    assert fit.f_pvalue < 1e-10 and fit.p_values["load_N"] < 1e-3
-    assert list(fit.anova.index) == ["load_N", "slip", "I(load_N ** 2)", "I(slip ** 2)", "load_N:slip", "Residual"]
+    assert fit.f_pvalue < 1e-10 and fit.p_values["x_load"] < 1e-3
+    assert list(fit.anova.index) == ["x_load", "x_slip", "I(x_load ** 2)", "I(x_slip ** 2)", "x_load:x_slip",
+                                     "Residual"]
     assert "OLS Regression Results" in fit.summary
     pred = fit.predict(pd.DataFrame({"load_N": [4000.0], "slip": [0.1]}))
     assert pred.loc[0, "mean_ci_lower"] < pred.loc[0, "mean"] < pred.loc[0, "mean_ci_upper"]
     assert pred.loc[0, "obs_ci_lower"] < pred.loc[0, "mean_ci_lower"]
     json.dumps(fit.to_dict())
+
+
+def test_shared_beds_widen_the_intervals_and_the_sandwich_matches_statsmodels():
+    """15 repeats whose bed offsets every cell alike (a random effect per repeat): the cluster-robust
+    interval of the surface's level is wider than the one that treats 225 runs as independent; and the
+    hand-written sandwich of the NLS power law equals statsmodels' cluster covariance on a linear fit."""
+    f, s = _grid()
+    rng = np.random.default_rng(3)
+    rep = np.tile(np.arange(15), f.size // 15)
+    bed = 1.5e-3 * rng.standard_normal(15)
+    h = _truth(f, s) + bed[rep] + 2e-4 * rng.standard_normal(f.size)
+    plain = fit_power_law(f, s, h)
+    clustered = fit_power_law(f, s, h, groups=rep)
+    assert clustered.covariance_type.startswith("cluster") and clustered.dof == 14
+    se = lambda fit: fit.predict(4000.0, 0.1)["mean_se"].iloc[0]  # noqa: E731
+    # the level of the surface is known to about SD(bed)/sqrt(15) = 0.39 mm, not SD/sqrt(225)
+    assert se(clustered) > 2.5 * se(plain)
+    assert se(clustered) == pytest.approx(1.5e-3 / np.sqrt(15), rel=0.5)
+    x = np.column_stack([np.ones_like(f), f, s])
+    ols = sm.OLS(h, x).fit()
+    cov, dof = cluster_sandwich(x, ols.resid, rep)
+    ref = sm.OLS(h, x).fit(cov_type="cluster", cov_kwds={"groups": rep}).cov_params()
+    assert dof == 14 and np.allclose(cov, ref, rtol=1e-10)
+    back = type(clustered).from_dict(clustered.to_dict())
+    assert back.predict(4000.0, 0.1)["mean_ci_upper"].iloc[0] == pytest.approx(
+        clustered.predict(4000.0, 0.1)["mean_ci_upper"].iloc[0])
 
 
 def test_quadratic_surface_bad_input():

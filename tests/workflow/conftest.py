@@ -20,15 +20,20 @@ TIRE = parse_tire_size("205/55R16")
 
 
 def plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000, 4000, 5000), *, depth=0.2,
-                    deep=True, seed=0, noise=0.01):
+                    deep=True, seed=0, noise=0.01, beds=1, bed_noise=0.0):
+    """Plate runs from the SOIL law; ``beds`` > 1 adds beds 'standard-r<k>', each scaling every
+    sinkage of its bed by one factor (1 + bed_noise x N(0, 1)): runs of one bed share it."""
     rng = np.random.default_rng(seed)
     out = []
-    cells = [(r, f, False) for r in radii for f in loads]
+    names = ["standard"] + [f"standard-r{k}" for k in range(1, beds)]
+    cells = [(r, f, False, b) for b in names for r in radii for f in loads]
     if deep:
-        cells.append((min(radii), max(loads), True))
-    for r, f, is_deep in cells:
-        z = circular_plate_sinkage(f, r, SOIL) * (1 + noise * rng.standard_normal()) * (0.97 if is_deep else 1.0)
-        out.append({
+        cells.append((min(radii), max(loads), True, "deep"))
+    bed_factor = {b: 1 + bed_noise * rng.standard_normal() for b in names + ["deep"]}
+    for r, f, is_deep, bed in cells:
+        z = (circular_plate_sinkage(f, r, SOIL) * (1 + noise * rng.standard_normal()) * (0.97 if is_deep else 1.0)
+             * bed_factor[bed])
+        out.append({"bed": bed,
             "radius_m": r, "load_N": float(f), "sinkage_m": z, "pressure_Pa": f / (math.pi * r * r),
             "equilibrium": True, "bed_depth_m": 2 * depth if is_deep else depth, "deep_bed": is_deep,
             "n_particles": 20000, "dt_s": 2e-6, "sim_time_s": 0.6, "wall_time_s": 30.0, "bonds_broken": 12,
@@ -56,6 +61,10 @@ def tire_summaries(loads=(3000, 4000, 5000), slips=(0.05, 0.08, 0.1, 0.12, 0.15)
                     "traction_N": mu * f + rx, "traction_std_N": 10.0, "longitudinal_force_N": mu * f,
                     "torque_Nm": (mu * f + rx) * TIRE.unloaded_radius, "mu_eq": mu, "mu_eq_std": 0.01,
                     "h1_m": lam * h, "rebound_ratio": lam, "rebound_ratio_std": 0.05,
+                    "gross_thrust_coefficient": (mu * f + rx) / f, "net_traction_coefficient": mu,
+                    "motion_resistance_coefficient": rx / f, "support_force_N": f * (1 + 0.01 * rng.standard_normal()),
+                    "sinkage_drift_m": 1e-4, "sinkage_drift_tolerance_m": 7e-4, "rut_columns": 20,
+                    "rut_stations_m": [0.4, 0.6],
                     "n_particles": 50000, "dt_s": 2e-6, "sim_time_s": 0.55, "wall_time_s": 60.0,
                     "bonds_broken": 300, "radius_m": TIRE.unloaded_radius, "width_m": TIRE.width,
                 })

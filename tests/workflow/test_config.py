@@ -111,7 +111,7 @@ BAD = [
     ({"tire_test": {"size_code": "205-55-16"}}, "tire_test.size_code", "205/55R16"),
     ({"tire_test": {"bed_width_m": 0.15}}, "tire_test.bed_width_m", "tire width"),
     ({"plate_test": {"radii_m": [0.1, 0.6]}}, "plate_test.radii_m", "narrower than the plate bed"),
-    ({"models": {"epsilon": 0.5}}, "models.epsilon", "'consistent' or a number with 1 <= value <= 10"),
+    ({"models": {"epsilon": 0.5}}, "models.epsilon", "'paper' or 'consistent' or a number with 1 <= value <= 10"),
     ({"models": {"rebound_ratio_source": "measured"}}, "models.rebound_ratio_source", "'dem'"),
     ({"recording": {"color_by": "red"}}, "recording.color_by", "displacement_z, speed"),
     ({"contact": {"snow_rubber": {"friction": -1}}}, "contact.snow_rubber.friction", "0 <= value <= 2"),

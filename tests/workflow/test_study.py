@@ -34,7 +34,7 @@ def calibration():
 
 def test_plate_table_columns_and_beds():
     t = study.plate_table(plate_summaries())
-    assert len(t) == 16 and (t["bed"] == "deep").sum() == 1
+    assert len(t) == 16 and (t["bed"] == "deep").sum() == 1 and (t["bed_kind"] == "standard").sum() == 15
     assert {"plate_radius_m", "load_N", "sinkage_m", "relative_sinkage", "equilibrium"} <= set(t.columns)
     assert np.allclose(t["relative_sinkage"], t["sinkage_m"] / t["bed_depth_m"])
 
@@ -84,23 +84,78 @@ def test_compare_models(cells, calibration):
     m = study.compare_models(cells, soil, radius=TIRE.unloaded_radius, width=TIRE.width)
     assert set(m["predictions"]["model"]) == set(study.COMPARED_MODELS)
     assert len(m["predictions"]) == 4 * len(cells)
-    assert m["epsilon"] > 1.0 and "consistent" in m["epsilon_source"]
-    # consistent epsilon: the theoretical model carries the classical load at the median sinkage
+    # the paper's epsilon (its definition at the median DEM cell): the theoretical model reproduces
+    # that cell's sinkage, and only that one
+    assert m["epsilon_mode"] == "paper" and "paper's definition" in m["epsilon_source"]
+    e = m["errors_vs_dem"][m["errors_vs_dem"]["model"] == "theoretical"]["rel_error_sinkage"].abs()
+    assert e.min() < 1e-9 and e.max() > 1e-3
     assert set(m["summary_vs_theoretical"]["model"]) == {"empirical", "classical", "improved"}
     assert np.isfinite(m["errors_vs_dem"]["rel_error_vertical_force"]).all()
+    # the comparisons that are the same formula are flagged, those that can differ are not
+    flagged = {(f["reference"], f["model"], f["quantity"]) for f in m["by_construction"]}
+    assert ("theoretical", "empirical", "motion_resistance") in flagged
+    assert ("theoretical", "classical", "motion_resistance") in flagged
+    assert not any(q == "motion_resistance_own" for _, _, q in flagged)
+    assert not any(r == "dem" for r, _, _ in flagged)
+    own = m["errors_vs_theoretical"]
+    assert own[own["model"] == "empirical"]["rel_error_motion_resistance_own"].abs().max() > 1e-3
     fixed = study.compare_models(cells, soil, radius=TIRE.unloaded_radius, width=TIRE.width, epsilon=1.5,
                                  rebound_ratio=0.0)
     p = fixed["predictions"].set_index(["model", "load_N", "slip"])
     # lambda = 0: the improved model is the classical rigid wheel
     assert np.allclose(p.loc["improved"]["vertical_force_N"], p.loc["classical"]["vertical_force_N"], rtol=1e-6)
     assert fixed["epsilon"] == 1.5
+    cons = study.compare_models(cells, soil, radius=TIRE.unloaded_radius, width=TIRE.width, epsilon="consistent")
+    assert "consistent" in cons["epsilon_source"] and cons["epsilon"] != pytest.approx(m["epsilon"])
 
 
-def test_model_that_cannot_be_evaluated_is_skipped(cells):
-    soil = type(SOIL)(SOIL.k_c, 5e9, 3.2)  # a stiff snow with n > 3: Bekker's closed form needs n < 3
-    m = study.compare_models(cells, soil, radius=TIRE.unloaded_radius, width=TIRE.width)
-    assert "empirical" in m["skipped"] and "n must be < 3" in m["skipped"]["empirical"]
-    assert "empirical" not in set(m["predictions"]["model"])
+def test_paper_epsilon_is_its_definition_at_the_median_cell(cells, calibration):
+    soil = study.bekker_params(calibration)
+    eps, at = study.paper_epsilon(cells, soil, radius=TIRE.unloaded_radius, width=TIRE.width)
+    h, r, b = at["sinkage_m"], TIRE.unloaded_radius, TIRE.width
+    sigma0 = (soil.k_c / b + soil.k_phi) * h**soil.n
+    p_mean = at["load_N"] / (r * b * math.acos(1 - h / r))
+    assert eps == pytest.approx(sigma0 / p_mean, rel=1e-12)
+    assert h == pytest.approx(float(np.median(cells["sinkage_m"])), rel=0.2)
+
+
+def test_rigid_mode_check_against_inflation_pressure(cells):
+    """Fz / (B (l_f + l_r)) by hand for one cell; a stiff tire holds rigid, a soft one does not."""
+    rm = study.rigid_mode_check(cells, radius=TIRE.unloaded_radius, width=TIRE.width, inflation_pressure=2.2e5)
+    c = cells.iloc[0]
+    r, h = TIRE.unloaded_radius, c["sinkage_m"]
+    length = math.sqrt(2 * r * h - h * h) + math.sqrt(2 * r * c["rebound_ratio"] * h - (c["rebound_ratio"] * h) ** 2)
+    assert rm["ground_pressure_Pa"].iloc[0] == pytest.approx(c["load_N"] / (TIRE.width * length), rel=1e-9)
+    p = rm["ground_pressure_Pa"]
+    assert rm["rigid_mode"].all() == bool((p < 2.2e5).all())
+    soft = study.rigid_mode_check(cells, radius=TIRE.unloaded_radius, width=TIRE.width,
+                                  inflation_pressure=0.5 * p.min())
+    assert not soft["rigid_mode"].any()
+
+
+def test_bekker_intervals_come_from_the_beds_and_state_the_systematics():
+    """Three beds whose every run shares a bed factor (SD 5 %, runs 0.2 %): the quoted interval is
+    Student t over the three per-bed fits (checked by hand) and covers the truth; the bootstrap over
+    beds sits beside it; the systematics are stated. With one bed, no interval over beds is claimed."""
+    from scipy import stats
+
+    from tiresnow.analysis.bekker_fit import fit_bekker_table
+
+    plates = study.plate_table(plate_summaries(beds=3, bed_noise=0.05, noise=0.002, seed=4))
+    cal = study.calibrate_bekker(plates, bootstrap=300, resolution_bias=0.11)
+    f = cal["fit"]
+    assert cal["n_beds"] == 3 and f["bootstrap"]["n_repeats"] == 3 and "between beds" in f["interval_source"]
+    std = plates[plates["bed_kind"] == "standard"]
+    per = [fit_bekker_table(g).n for _, g in std.groupby("bed")]
+    half = stats.t.ppf(0.975, 2) * np.std(per, ddof=1) / np.sqrt(3)
+    assert f["between_beds"]["ci"]["n"] == pytest.approx([np.mean(per) - half, np.mean(per) + half], rel=1e-9)
+    for k in ("k_c", "k_phi", "n"):
+        lo, hi = f["between_beds"]["ci"][k]
+        assert lo <= getattr(SOIL, k) <= hi, k
+    assert cal["systematics"]["resolution_relative_change"] == 0.11
+    assert cal["systematics"]["floor_relative_change"] == pytest.approx(cal["deep_control"][0]["relative_change"])
+    one = study.calibrate_bekker(study.plate_table(plate_summaries()))
+    assert one["fit"]["between_beds"] is None and "no interval over beds" in one["fit"]["interval_source"]
 
 
 def test_response_surfaces_recover_the_power_law(runs):
@@ -123,24 +178,38 @@ def test_quadratic_skipped_with_two_levels():
 def test_lookup_table_and_model_card(runs, cells, calibration):
     soil = study.bekker_params(calibration)
     surf = study.fit_surfaces(runs)
-    table, trends = study.lookup_table(runs, surf, soil, radius=TIRE.unloaded_radius, width=TIRE.width,
-                                       n_loads=5, n_slips=4)
-    assert len(table) == 20
-    assert table["load_N"].min() == 3000 and table["load_N"].max() == 5000
-    assert table["slip"].min() == pytest.approx(0.05) and table["slip"].max() == pytest.approx(0.15)
-    for q in ("sinkage_m", "vertical_force_N", "motion_resistance_N", "mu_eq", "rebound_ratio"):
-        assert np.isfinite(table[q]).all()
-        assert (table[f"{q}_ci_lower"] <= table[q] + 1e-12).all() and (table[q] <= table[f"{q}_ci_upper"] + 1e-12).all()
+    m = study.compare_models(cells, soil, radius=TIRE.unloaded_radius, width=TIRE.width)
+    errors = m["errors_vs_dem"]
+    fitness = study.model_fitness(errors, 0.25)
+    table = study.lookup_table(cells, m["predictions"], errors, 0.25)
+    # the DEM cells are the primary columns, with their intervals
+    assert len(table) == len(cells)
+    assert np.allclose(table["sinkage_m"], cells["sinkage_m"]) and "sinkage_m_ci_lower" in table
+    assert list(table.columns[:5]) == ["load_N", "slip", "sinkage_m", "sinkage_m_ci_lower", "sinkage_m_ci_upper"]
+    # every model column comes with its measured error and a flag that follows the threshold
+    for model in study.COMPARED_MODELS:
+        for q in ("sinkage_m", "motion_resistance_N"):
+            err = table[f"{model}_{q}_rel_error"].abs()
+            assert table[f"{model}_{q}_fit_for_use"].iloc[0] == bool(err.max() <= 0.25)
+    assert any(not f["fit_for_use"] for f in fitness)  # synthetic DEM Rx = 5 % of Fz: Bekker models miss it
+    grid, trends = study.lookup_grid(runs, surf, soil, width=TIRE.width, fitness=fitness, n_loads=5, n_slips=4)
+    assert len(grid) == 20
+    assert grid["load_N"].min() == 3000 and grid["load_N"].max() == 5000
+    for q in ("sinkage_m", "vertical_force_N", "motion_resistance_N", "mu_eq", "rebound_ratio", "net_traction_coefficient"):
+        assert np.isfinite(grid[q]).all()
+        assert (grid[f"{q}_ci_lower"] <= grid[q] + 1e-12).all() and (grid[q] <= grid[f"{q}_ci_upper"] + 1e-12).all()
     assert trends["mu_eq"]["params"]["slip"] == pytest.approx(0.3, abs=0.1)  # synthetic mu = 0.2 + 0.3 s
+    assert trends["mu_eq"]["covariance_type"].startswith("cluster")
     card = study.model_card(cfg=CFG, config_hash=config_hash(CFG), calibration=calibration, surfaces=surf,
-                            trends=trends, cells=cells, tire={"size_code": TIRE.code}, version="test")
+                            trends=trends, cells=cells, tire={"size_code": TIRE.code}, version="test", fitness=fitness)
     text = json.dumps(card, allow_nan=False)
     back = json.loads(text)
     assert back["config_hash"] == config_hash(CFG)
     assert back["validity"]["load_N"] == [3000.0, 5000.0]
     assert {"k_c", "k_phi", "n", "ci"} <= set(back["bekker"])
     assert {"a", "b", "c", "ci"} <= set(back["sinkage_power_law"])
-    assert len(back["mu_eq"]["per_slip"]) == 5 and len(back["rebound_ratio"]["cells"]) == 15
+    assert len(back["coefficients"]["per_slip"]) == 5 and len(back["rebound_ratio"]["cells"]) == 15
+    assert back["models"]["not_fit_for_use"] and back["models"]["threshold_max_abs_rel_error"] == 0.25
 
 
 def test_summary_puts_the_paper_beside_ours(runs, cells, calibration):
@@ -151,6 +220,8 @@ def test_summary_puts_the_paper_beside_ours(runs, cells, calibration):
                                   surfaces=study.fit_surfaces(runs))
     for paper in ("23.4 mm", "31.8 mm", "0.21–0.24", "a = 0.021, b = 0.55"):
         assert paper in text
+    # no comparison that is the same formula is printed as an error
+    assert "identical by construction" in text and "0.0%" not in text
     med = cells[(cells["load_N"] == 5000) & (cells["slip"] == 0.05)]["sinkage_m_median"].iloc[0]
     assert f"{med * 1e3:.1f} mm" in text
     assert "not steady (excluded): 3000 N / s = 0.05 / repeat 0" in text

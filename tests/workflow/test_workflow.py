@@ -44,8 +44,10 @@ def test_dry_run_default_config_is_the_papers_design():
     proc = snakemake("-n", "--forceall", "--cores", "2", "--quiet", "rules")  # whatever results/ holds
     counts = job_counts(proc.stdout + proc.stderr)
     assert counts["tire_run"] == 3 * 5 * 15
-    assert counts["plate_run"] == 3 * 5 + 1  # + the deep-bed control
-    assert counts["pack_tire_bed"] == 15 and counts["pack_plate_bed"] == 2
+    # three protocol beds + the tire-depth bed, each the whole design, + the deep-bed control
+    assert counts["plate_run"] == 3 * 5 * 3 + 3 * 5 + 1
+    assert counts["pack_tire_bed"] == 15 and counts["pack_plate_bed"] == 5
+    assert counts["pack_tire_control_bed"] == 1 and counts["tire_control_run"] == 1
     assert counts["warmup"] == 1
 
 
@@ -93,12 +95,22 @@ def synthetic_study(tmp_path_factory):
     beds = r / "beds"
     beds.mkdir()
     for name, info in [("plate_standard", {"deep": False, "repeat": None}), ("plate_deep", {"deep": True, "repeat": None}),
+                       ("plate_tiredepth", {"deep": False, "repeat": None, "bed": "tiredepth"}),
                        *[(f"tire_rep{k}", {"deep": False, "repeat": k}) for k in range(2)]]:
         (beds / f"{name}.npz").write_bytes(b"synthetic")
         (beds / f"{name}.json").write_text(json.dumps({**info, "bulk_density_kg_m3": 320.0}))
     for s in plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000)):
         bed = "deep" if s["deep_bed"] else "standard"
         write_run(r / "plate" / bed / f"radius{token(s['radius_m'])}m_load{token(s['load_N'])}N", s, plate_timeseries(s))
+    for s in plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000), depth=0.12, deep=False, seed=1):
+        s["bed"] = "tiredepth"
+        write_run(r / "plate" / "tiredepth" / f"radius{token(s['radius_m'])}m_load{token(s['load_N'])}N", s,
+                  plate_timeseries(s))
+    (beds / "tire_deep.npz").write_bytes(b"synthetic")
+    (beds / "tire_deep.json").write_text(json.dumps({"deep": True, "repeat": 0, "bulk_density_kg_m3": 320.0}))
+    (control,) = [c for c in tire_summaries(loads=(5000,), slips=(0.05,), repeats=1, seed=7)]
+    control["bed_depth_m"] = 0.24
+    write_run(r / "tire_control" / "deep" / "load5000N_slip0.05", control, tire_timeseries(control))
     for s in tire_summaries(loads=(3000, 4000, 5000), slips=(0.05, 0.1, 0.15), repeats=2,
                             unsteady={(4000.0, 0.1, 1)}):
         write_run(r / "tire" / f"load{token(s['load_N'])}N_slip{token(s['slip'])}_rep{s['repeat']}", s, tire_timeseries(s))
@@ -113,7 +125,7 @@ def test_synthetic_study_runs_only_the_analysis(synthetic_study):
     assert not DEM_RULES & set(counts), counts
     assert {"collect_plate_runs", "fit_bekker", "collect_tire_runs", "predict_models", "fit_response_surface",
             "export_model_card", "plot_plate", "plot_sinkage_time", "plot_tire_steady", "plot_response_surface",
-            "summarize"} <= set(counts)
+            "summarize", "collect_tire_controls"} <= set(counts)
 
 
 def test_synthetic_study_outputs_are_consistent(synthetic_study):
@@ -124,14 +136,23 @@ def test_synthetic_study_outputs_are_consistent(synthetic_study):
     cells = pd.read_csv(r / "tire" / "steady_cells.csv")
     assert len(cells) == 9 and cells["n_runs"].sum() == 17
     plates = pd.read_csv(r / "calibration" / "plate_runs.csv")
-    assert len(plates) == 3 * 3 + 1
+    assert len(plates) == 3 * 3 * 2 + 1 and (plates["bed"] == "tiredepth").sum() == 9
+    like = json.loads((r / "calibration" / "bekker_tiredepth.json").read_text())
+    assert like["kind"] == "tiredepth" and like["bed_depth_m"] == 0.12
+    assert json.loads((r / "analysis" / "models.json").read_text())["bekker_file"].endswith("bekker_tiredepth.json")
+    controls = pd.read_csv(r / "tire" / "controls.csv")
+    assert len(controls) == 1 and controls["bed_depth_deep_m"].iloc[0] == 0.24
     fit = json.loads((r / "calibration" / "bekker.json").read_text())["fit"]
     assert all(isinstance(fit[k], float) for k in ("k_c", "k_phi", "n"))
     card = json.loads((r / "export" / "model_card.json").read_text())
     assert card["run"] == "synthetic" and len(card["config_hash"]) == 64
     assert card["sinkage_quadratic"] is not None  # 3 x 3 levels: the quadratic surface is identified
     lookup = pd.read_csv(r / "export" / "lookup_table.csv")
-    assert len(lookup) == 4 * 3 and lookup.notna().all().all()
+    assert len(lookup) == 9 and lookup.notna().all().all()  # one row per DEM cell
+    grid = pd.read_csv(r / "export" / "lookup_grid.csv")
+    assert len(grid) == 4 * 3 and grid.notna().all().all()
+    assert set(card["models"]["fit_for_use"]) | set(card["models"]["not_fit_for_use"])
+    assert len(pd.read_csv(r / "analysis" / "rigid_mode.csv")) == 9
     summary = (r / "summary.md").read_text()
     assert "23.4 mm" in summary and "17 of 18 reached steady state" in summary
     for name in ("plate_sinkage", "pressure_sinkage", "sinkage_time", "sinkage_boxplot", "forces_vs_slip",

@@ -10,7 +10,7 @@ mm, forces in N, so the axes read like the paper's.
 - :func:`sinkage_time`         tire sinkage vs time, one panel per slip, curves per load
 - :func:`sinkage_boxplot`      steady sinkage per slip and load, the theoretical sinkage dashed
 - :func:`forces_vs_slip`       vertical force and motion resistance vs slip: DEM and the models
-- :func:`friction_vs_slip`     equivalent friction coefficient vs slip, literature band 0.18–0.28
+- :func:`friction_vs_slip`     net traction and gross thrust coefficients vs slip, literature band 0.18–0.28
 - :func:`response_surface`     steady sinkage vs load per slip with the power-law fit, and parity
 """
 
@@ -213,21 +213,28 @@ def forces_vs_slip(cells: pd.DataFrame, predictions: pd.DataFrame) -> Figure:
 
 
 def friction_vs_slip(cells: pd.DataFrame, band: tuple = LITERATURE_MU, paper: tuple = (0.21, 0.24)) -> Figure:
-    """Equivalent friction coefficient vs slip (cell means with their confidence interval), one
-    colour per load, against the literature band (0.18 ice … 0.28 snow) and the paper's range."""
+    """Coefficients vs slip (cell means with their confidence interval), one colour per load: the net
+    traction coefficient (traction − Rx)/Fz (filled, solid: what road friction coefficients measure)
+    and the gross thrust coefficient traction/Fz (= μ_eq; open, dashed), against the literature band
+    (0.18 ice … 0.28 snow) and the paper's range."""
     fig, ax = _figure()
     ax = ax[0, 0]
-    ax.axhspan(*band, color="lightblue", alpha=0.4, label=f"literature {band[0]}–{band[1]}")
+    ax.axhspan(*band, color="lightblue", alpha=0.4, label=f"literature {band[0]}–{band[1]} (net)")
     ax.axhspan(*paper, color="orange", alpha=0.25, label=f"paper {paper[0]}–{paper[1]}")
     loads = sorted(cells["load_N"].unique())
+    kinds = (("net_traction_coefficient", "o-", "full", "net"), ("gross_thrust_coefficient", "o--", "none", "gross"))
     for color, f in zip(_colors(len(loads)), loads):
         c = cells[np.isclose(cells["load_N"], f)].sort_values("slip")
-        lo = (c["mu_eq"] - c["mu_eq_ci_lower"]).fillna(0.0).clip(lower=0)
-        hi = (c["mu_eq_ci_upper"] - c["mu_eq"]).fillna(0.0).clip(lower=0)
-        ax.errorbar(c["slip"], c["mu_eq"], yerr=[lo, hi], fmt="o-", color=color, capsize=3, label=f"DEM, {f / 1e3:g} kN")
-    ax.set(xlabel="slip s [-]", ylabel="equivalent friction coefficient μ_eq [-]",
-           title="Equivalent friction coefficient")
-    ax.legend(fontsize="small")
+        for q, fmt, fill, name in kinds:
+            if q not in c:
+                q = "mu_eq"
+            lo = (c[q] - c.get(f"{q}_ci_lower", c[q])).fillna(0.0).clip(lower=0)
+            hi = (c.get(f"{q}_ci_upper", c[q]) - c[q]).fillna(0.0).clip(lower=0)
+            ax.errorbar(c["slip"], c[q], yerr=[lo, hi], fmt=fmt, color=color, capsize=3, fillstyle=fill,
+                        label=f"DEM {name}, {f / 1e3:g} kN")
+    ax.set(xlabel="slip s [-]", ylabel="coefficient [-]",
+           title="Net traction (traction − Rx)/Fz and gross thrust traction/Fz")
+    ax.legend(fontsize="x-small", ncols=2)
     ax.grid(alpha=0.3)
     return fig
 

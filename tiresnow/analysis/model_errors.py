@@ -22,6 +22,11 @@ from tiresnow import terramechanics as tm
 
 KEYS = ("load_N", "slip")
 QUANTITIES = ("sinkage_m", "vertical_force_N", "motion_resistance_N")
+PREDICTED = (*QUANTITIES, "motion_resistance_own_N")
+"""What :func:`predict_models` returns per model and cell; ``motion_resistance_own_N`` is the model's
+Rx at its *own* sinkage under the applied load (the other two forces are at the reference sinkage).
+Against the DEM its reference is the measured Rx; against another model it differs whenever the
+two sinkages differ, where Rx at a shared sinkage can be the same formula (identical by construction)."""
 MODELS = ("empirical", "classical", "theoretical", "improved", "wong_reece")
 
 
@@ -58,7 +63,8 @@ def predict_models(
     models: Sequence[str] | None = None,
 ) -> pd.DataFrame:
     """Long table (one row per model and cell) of each model's sinkage_m, vertical_force_N and
-    motion_resistance_N for the cells' ``load_N``, ``slip`` and reference ``sinkage_m``.
+    motion_resistance_N for the cells' ``load_N``, ``slip`` and reference ``sinkage_m``, and
+    motion_resistance_own_N (Rx at the model's own sinkage, :data:`PREDICTED`).
 
     Models: 'empirical' (Bekker's closed form), 'classical' (rigid-wheel integral), 'theoretical'
     (needs ``epsilon``), 'improved' (λ from the cells' ``rebound_ratio`` column or the argument),
@@ -95,26 +101,32 @@ def predict_models(
                 z = tm.bekker_closed_form_sinkage(load, r, b, soil)
                 fz = tm.bekker_closed_form_load(h, r, b, soil)
                 rx = tm.bekker_compaction_resistance(h, b, soil)
+                rx_own = tm.bekker_compaction_resistance(z, b, soil)
             elif m == "classical":
                 z = tm.classical_sinkage(load, r, b, soil)
                 f = tm.classical_forces(h, r, b, soil)
                 fz, rx = f.vertical_force, f.motion_resistance
+                rx_own = tm.classical_forces(z, r, b, soil).motion_resistance
             elif m == "theoretical":
                 z = tm.theoretical_sinkage(load, r, b, soil, epsilon)
                 fz = tm.theoretical_load(h, r, b, soil, epsilon)
                 rx = tm.bekker_compaction_resistance(h, b, soil)
+                rx_own = tm.bekker_compaction_resistance(z, b, soil)
             elif m == "improved":
                 z = tm.improved_sinkage(load, lam, r, b, soil)
                 f = tm.improved_forces(h, lam, r, b, soil)
                 fz, rx = f.vertical_force, f.motion_resistance
+                rx_own = tm.improved_forces(z, lam, r, b, soil).motion_resistance
             else:  # wong_reece
                 z = tm.wong_reece_sinkage(load, s, r, b, soil, shear)
                 f = tm.wong_reece_forces(h, s, r, b, soil, shear)
                 fz, rx = f.vertical_force, f.motion_resistance
+                rx_own = tm.wong_reece_forces(z, s, r, b, soil, shear).motion_resistance
             rows.append(
-                {"model": m, "load_N": load, "slip": s, "sinkage_m": z, "vertical_force_N": fz, "motion_resistance_N": rx}
+                {"model": m, "load_N": load, "slip": s, "sinkage_m": z, "vertical_force_N": fz, "motion_resistance_N": rx,
+                 "motion_resistance_own_N": rx_own}
             )
-    return pd.DataFrame(rows, columns=["model", *KEYS, *QUANTITIES])
+    return pd.DataFrame(rows, columns=["model", *KEYS, *PREDICTED])
 
 
 def relative_errors(

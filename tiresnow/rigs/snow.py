@@ -193,17 +193,22 @@ def tire_bed_size(cfg, symmetric=None):
     return t["bed_length_m"], (0.5 if symmetric else 1.0) * t["bed_width_m"]
 
 
-def make_plate_bed(cfg, deep=False, progress=None, symmetric=None) -> Bed:
-    """The plate-test bed (quarter footprint), ``deep``: twice the configured depth (control)."""
+def make_plate_bed(cfg, deep=False, progress=None, symmetric=None, depth_m=None, repeat=0) -> Bed:
+    """The plate-test bed (the paper's footprint, or a quarter), ``deep``: twice the configured depth
+    (control); ``depth_m``: another depth (e.g. the tire bed's, for a like-for-like Bekker law);
+    ``repeat``: bed k of the plate series (seed plate_test.seed + k)."""
     check_fidelity(cfg, ("plate",))
     p = cfg["plate_test"]
-    return _pack(cfg, plate_bed_size(cfg, symmetric), p["bed_depth_m"] * (2 if deep else 1), p["seed"], progress)
+    depth = p["bed_depth_m"] * (2 if deep else 1) if depth_m is None else float(depth_m)
+    return _pack(cfg, plate_bed_size(cfg, symmetric), depth, p["seed"] + int(repeat), progress)
 
 
-def make_tire_bed(cfg, repeat, progress=None, symmetric=None) -> Bed:
-    """The tire-test bed of replicate ``repeat`` (seed = tire_test.seed + repeat)."""
+def make_tire_bed(cfg, repeat, progress=None, symmetric=None, depth_m=None) -> Bed:
+    """The tire-test bed of replicate ``repeat`` (seed = tire_test.seed + repeat); ``depth_m``:
+    another depth (the deep-bed control, twice the configured one)."""
     check_fidelity(cfg, ("tire",))
     t = cfg["tire_test"]
     if not 0 <= repeat < t["repeats"]:
         raise ValueError(f"repeat must be in [0, {t['repeats'] - 1}], got {repeat}")
-    return _pack(cfg, tire_bed_size(cfg, symmetric), t["bed_depth_m"], t["seed"] + repeat, progress)
+    depth = t["bed_depth_m"] if depth_m is None else float(depth_m)
+    return _pack(cfg, tire_bed_size(cfg, symmetric), depth, t["seed"] + repeat, progress)

@@ -3,12 +3,14 @@
 
 rule predict_models:
     """Empirical (Bekker closed form), classical, theoretical (epsilon) and improved (DEM lambda)
-    models per cell at the fitted snow; signed errors against the DEM means and against theory."""
+    models per cell at the Bekker law of models.bekker_bed; signed errors against the DEM means and
+    against theory, the comparisons identical by construction flagged; Wong's rigid-mode check per cell."""
     input:
         cells=f"{RDIR}/tire/steady_cells.csv",
-        bekker=f"{RDIR}/calibration/bekker.json",
+        bekker=BEKKER_USED,
     output:
         predictions=f"{RDIR}/analysis/model_predictions.csv",
+        rigid_mode=f"{RDIR}/analysis/rigid_mode.csv",
         errors_dem=f"{RDIR}/analysis/model_errors_vs_dem.csv",
         errors_theory=f"{RDIR}/analysis/model_errors_vs_theoretical.csv",
         summary=report(
@@ -27,6 +29,8 @@ rule predict_models:
     params:
         models=config["models"],
         tire=tire_geometry(),
+        inflation_pressure_Pa=config["tire_test"]["inflation_pressure_Pa"],
+        carcass_pressure_Pa=config["tire_test"]["carcass_pressure_Pa"],
     conda:
         ENV
     script:
@@ -34,8 +38,9 @@ rule predict_models:
 
 
 rule fit_response_surface:
-    """Steady sinkage on (load, slip): the paper's power law h = a Fz^b (1 - c s) and the full
-    quadratic (statsmodels OLS; skipped with a reason when a factor has fewer than 3 levels)."""
+    """Steady sinkage on (load, slip), fitted once and read downstream: the paper's power law
+    h = a Fz^b (1 - c s) and the full quadratic on coded factors (statsmodels OLS; skipped with a
+    reason when a factor has fewer than 3 levels), both cluster-robust over the repeats' shared beds."""
     input:
         table=f"{RDIR}/tire/steady_state.csv",
     output:
@@ -57,14 +62,22 @@ rule fit_response_surface:
 
 
 rule export_model_card:
-    """What an EV traction controller loads: model_card.json (fitted snow, sinkage surface,
-    lambda(Fz, s), mu_eq(s), intervals, validity range, config hash) and a lookup table over (Fz, s)."""
+    """What an EV traction controller loads: lookup_table.csv (the DEM cells with their intervals,
+    each model beside them with its error and fit-for-use flag), lookup_grid.csv (surfaces fitted to
+    the DEM runs over (Fz, s)) and model_card.json (fitted snow, surfaces, coefficients, every model's
+    error and fitness, rigid-mode check, validity range, config hash)."""
     input:
         table=f"{RDIR}/tire/steady_state.csv",
         cells=f"{RDIR}/tire/steady_cells.csv",
-        bekker=f"{RDIR}/calibration/bekker.json",
+        bekker=BEKKER_USED,
+        bekker_protocol=BEKKER_PROTOCOL,
+        surface=f"{RDIR}/analysis/response_surface.json",
+        predictions=f"{RDIR}/analysis/model_predictions.csv",
+        errors_dem=f"{RDIR}/analysis/model_errors_vs_dem.csv",
+        rigid_mode=f"{RDIR}/analysis/rigid_mode.csv",
     output:
         card=f"{RDIR}/export/model_card.json",
+        grid=f"{RDIR}/export/lookup_grid.csv",
         lookup=report(
             f"{RDIR}/export/lookup_table.csv",
             caption="../report/lookup_table.rst",

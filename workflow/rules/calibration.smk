@@ -50,13 +50,13 @@ rule collect_plate_runs:
 
 
 rule fit_bekker:
-    """Bekker k_c, k_phi, n with confidence intervals from the standard-bed runs at equilibrium,
-    plus the floor checks and the deep-bed control."""
+    """Bekker k_c, k_phi, n with confidence intervals from the runs at equilibrium: bekker.json from
+    the paper-protocol beds (bootstrapped over beds with >= 3 of them), bekker_tiredepth.json from
+    the bed of the tire bed's depth; plus the floor checks, the deep-bed control and the systematics."""
     input:
         table=f"{RDIR}/calibration/plate_runs.csv",
     output:
-        fit=f"{RDIR}/calibration/bekker.json",
-        text=f"{RDIR}/calibration/bekker_fit.txt",
+        **bekker_outputs(),
     log:
         f"{LOGS}/fit_bekker.log",
     benchmark:
@@ -66,7 +66,85 @@ rule fit_bekker:
         mem_mb=RES["analysis_mem_mb"],
     params:
         confidence=config["analysis"]["confidence"],
+        bootstrap=config["analysis"]["bekker_bootstrap"],
+        resolution_bias=config["analysis"]["plate_resolution_bias"],
     conda:
         ENV
     script:
         "../scripts/fit_bekker.py"
+
+
+# Controls: the tire on a bed twice as deep (one cell, repeat 0's seed), the floor's share under it.
+
+
+rule pack_tire_control_bed:
+    """Repeat 0's tire bed packed twice as deep (tire_test.control_deep_bed)."""
+    input:
+        warmup=ancient(WARMUP),
+    output:
+        bed=f"{RDIR}/beds/tire_deep.npz",
+        info=f"{RDIR}/beds/tire_deep.json",
+    log:
+        f"{LOGS}/pack_tire_bed/deep.log",
+    benchmark:
+        f"{BENCH}/pack_tire_bed/deep.tsv"
+    threads: DEM_THREADS
+    resources:
+        mem_mb=RES["dem_mem_mb"],
+        runtime=RES["bed_runtime_min"],
+    params:
+        cfg=rig_config("tire_bed"),
+        rig="tire",
+        deep=True,
+        depth_m=2 * config["tire_test"]["bed_depth_m"],
+        repeat=0,
+    conda:
+        ENV
+    script:
+        "../scripts/pack_bed.py"
+
+
+rule tire_control_run:
+    """The deep-bed tire control: {load} N at slip {slip} on the bed twice as deep."""
+    input:
+        bed=f"{RDIR}/beds/tire_deep.npz",
+        warmup=ancient(WARMUP),
+    output:
+        **run_outputs(TIRE_CONTROL_RUN),
+    log:
+        f"{LOGS}/tire_control/load{{load}}N_slip{{slip}}.log",
+    benchmark:
+        f"{BENCH}/tire_control/load{{load}}N_slip{{slip}}.tsv"
+    threads: DEM_THREADS
+    resources:
+        mem_mb=RES["dem_mem_mb"],
+        runtime=RES["tire_runtime_min"],
+    params:
+        cfg=rig_config("tire"),
+        load_N=lambda w: design_value("tire_test.loads_N", w.load),
+        slip=lambda w: design_value("tire_test.slips", w.slip),
+        repeat=0,
+    conda:
+        ENV
+    script:
+        "../scripts/run_tire.py"
+
+
+rule collect_tire_controls:
+    """The deep-bed tire control against its twin on the study bed (repeat 0)."""
+    input:
+        controls=tire_control_summaries,
+        table=f"{RDIR}/tire/steady_state.csv",
+    output:
+        table=f"{RDIR}/tire/controls.csv",
+    log:
+        f"{LOGS}/collect_tire_controls.log",
+    benchmark:
+        f"{BENCH}/collect_tire_controls.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    conda:
+        ENV
+    script:
+        "../scripts/collect_tire_controls.py"

@@ -31,7 +31,7 @@ RECORDING = config["recording"]["enabled"]
 
 
 wildcard_constraints:
-    bed="standard|deep",
+    bed="standard|standard-r[0-9]+|deep|tiredepth",
     radius=r"[0-9][0-9.e+-]*",
     load=r"[0-9][0-9.e+-]*",
     slip=r"[0-9][0-9.e+-]*",
@@ -57,14 +57,55 @@ def design_value(key, tok):
 # --- the design ------------------------------------------------------------------------------
 
 
+def standard_beds():
+    """The paper-protocol plate beds: 'standard' (seed plate_test.seed), 'standard-r<k>' (seed + k)."""
+    return ["standard"] + [f"standard-r{k}" for k in range(1, config["plate_test"]["bed_repeats"])]
+
+
 def plate_cells():
-    """(bed, radius_m, load_N) of every plate run: the full design on the standard bed, plus the
+    """(bed, radius_m, load_N) of every plate run: the full design on each standard bed
+    (plate_test.bed_repeats), on the tire-depth bed (plate_test.tire_depth_series), plus the
     deep-bed control (smallest radius, largest load) when plate_test.control_deep_bed."""
     p = config["plate_test"]
-    cells = [("standard", r, f) for r in p["radii_m"] for f in p["loads_N"]]
+    beds = standard_beds() + (["tiredepth"] if p["tire_depth_series"] else [])
+    cells = [(bed, r, f) for bed in beds for r in p["radii_m"] for f in p["loads_N"]]
     if p["control_deep_bed"]:
         cells.append(("deep", min(p["radii_m"]), max(p["loads_N"])))
     return cells
+
+
+def plate_bed_params(bed):
+    """(deep, depth_m or None, bed repeat) of a plate bed name."""
+    if bed == "deep":
+        return True, None, 0
+    if bed == "tiredepth":
+        return False, config["tire_test"]["bed_depth_m"], 0
+    return False, None, int(bed.split("-r")[1]) if "-r" in bed else 0
+
+
+def tire_control_cells():
+    """(load_N, slip) of the deep-bed tire control: largest load, smallest slip, on repeat 0's seed."""
+    t = config["tire_test"]
+    return [(max(t["loads_N"]), min(t["slips"]))] if t["control_deep_bed"] else []
+
+
+TIRE_CONTROL_RUN = f"{RDIR}/tire_control/deep/load{{load}}N_slip{{slip}}"
+
+
+def tire_control_summaries(wildcards=None):
+    return [f"{RDIR}/tire_control/deep/load{token(f)}N_slip{token(s)}/summary.json" for f, s in tire_control_cells()]
+
+
+BEKKER_PROTOCOL = f"{RDIR}/calibration/bekker.json"
+BEKKER_USED = BEKKER_PROTOCOL if config["models"]["bekker_bed"] == "standard" else f"{RDIR}/calibration/bekker_tiredepth.json"
+
+
+def bekker_outputs():
+    """fit_bekker's outputs: the protocol fit, its text, and the tire-depth fit when the study has that series."""
+    out = {"fit": BEKKER_PROTOCOL, "text": f"{RDIR}/calibration/bekker_fit.txt"}
+    if config["plate_test"]["tire_depth_series"]:
+        out["tiredepth"] = f"{RDIR}/calibration/bekker_tiredepth.json"
+    return out
 
 
 def plate_beds():
@@ -152,6 +193,7 @@ def study_targets():
         f"{RDIR}/summary.md",
         f"{RDIR}/export/model_card.json",
         f"{RDIR}/export/lookup_table.csv",
+        f"{RDIR}/export/lookup_grid.csv",
         f"{RDIR}/analysis/response_surface.txt",
         *[f"{RDIR}/figures/{name}.png" for name in FIGURES],
     ]

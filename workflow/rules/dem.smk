@@ -24,8 +24,9 @@ rule warmup:
 
 
 rule pack_plate_bed:
-    """The plate-test snow bed (seed plate_test.seed), shared by every plate run on it; bed=deep is
-    the control bed twice as deep."""
+    """A plate-test snow bed, shared by every plate run on it: 'standard' (seed plate_test.seed),
+    'standard-r<k>' (seed + k), 'deep' (the control bed twice as deep), 'tiredepth' (the tire bed's
+    depth, for the like-for-like Bekker law)."""
     input:
         warmup=ancient(WARMUP),
     output:
@@ -42,7 +43,10 @@ rule pack_plate_bed:
     params:
         cfg=rig_config("plate_bed"),
         rig="plate",
-        deep=lambda w: w.bed == "deep",
+        deep=lambda w: plate_bed_params(w.bed)[0],
+        depth_m=lambda w: plate_bed_params(w.bed)[1],
+        bed_repeat=lambda w: plate_bed_params(w.bed)[2],
+        bed_name=lambda w: w.bed,
         repeat=None,
     conda:
         ENV

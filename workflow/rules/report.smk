@@ -138,6 +138,9 @@ rule summarize:
         errors_theory=f"{RDIR}/analysis/model_errors_vs_theoretical.csv",
         models=f"{RDIR}/analysis/models.json",
         surface=f"{RDIR}/analysis/response_surface.json",
+        bekker_used=BEKKER_USED,
+        rigid_mode=f"{RDIR}/analysis/rigid_mode.csv",
+        controls=(f"{RDIR}/tire/controls.csv" if config["tire_test"]["control_deep_bed"] else []),
     output:
         summary=report(
             f"{RDIR}/summary.md",

@@ -16,11 +16,13 @@ def main(snakemake):
         for path in snakemake.input.summaries:
             s = read_json(path)
             s["run_dir"] = str(Path(path).parent)
+            if snakemake.params.kind == "plate":
+                s["bed"] = Path(path).parent.parent.name  # plate/{bed}/radius..._load.../summary.json
             summaries.append(s)
         beds = [read_json(p) for p in snakemake.input.beds]
         if snakemake.params.kind == "plate":
             table = study.plate_table(summaries)
-            density = {("deep" if b["deep"] else "standard"): b["bulk_density_kg_m3"] for b in beds}
+            density = {(b.get("bed") or ("deep" if b["deep"] else "standard")): b["bulk_density_kg_m3"] for b in beds}
             table["bed_bulk_density_kg_m3"] = table["bed"].map(density)
             write_csv(snakemake.output.table, table)
             log.info("%d plate runs, %d at equilibrium", len(table), int(table["equilibrium"].sum()))

@@ -1,4 +1,6 @@
-"""Rule export_model_card: model_card.json and lookup_table.csv for an EV traction controller."""
+"""Rule export_model_card: lookup_table.csv (DEM cells first, models beside them with their errors
+and fit-for-use flags), lookup_grid.csv and model_card.json for an EV traction controller. Reads the
+fitted surfaces and the model errors; refits nothing but the grid's trends."""
 
 import pandas as pd
 
@@ -12,20 +14,29 @@ def main(snakemake):
         import tiresnow
         from tiresnow.analysis import study
 
-        p = snakemake.params
-        runs = pd.read_csv(snakemake.input.table)
-        cells = pd.read_csv(snakemake.input.cells)
-        cal = read_json(snakemake.input.bekker)
+        p, i = snakemake.params, snakemake.input
+        runs = pd.read_csv(i.table)
+        cells = pd.read_csv(i.cells)
+        cal = read_json(i.bekker)
         soil = study.bekker_params(cal)
-        surf = study.fit_surfaces(runs, confidence=p.confidence)
-        table, trends = study.lookup_table(runs, surf, soil, radius=p.tire["radius_m"], width=p.tire["width_m"],
-                                           n_loads=p.export["lookup_n_loads"], n_slips=p.export["lookup_n_slips"],
-                                           confidence=p.confidence)
+        surf = study.surfaces_from_dict(read_json(i.surface))
+        errors = pd.read_csv(i.errors_dem)
+        threshold = p.export["fit_for_use_max_rel_error"]
+        fitness = study.model_fitness(errors, threshold)
+        table = study.lookup_table(cells, pd.read_csv(i.predictions), errors, threshold)
+        grid, trends = study.lookup_grid(runs, surf, soil, width=p.tire["width_m"], fitness=fitness,
+                                         n_loads=p.export["lookup_n_loads"], n_slips=p.export["lookup_n_slips"],
+                                         confidence=p.confidence)
+        protocol = read_json(i.bekker_protocol) if str(i.bekker_protocol) != str(i.bekker) else None
         card = study.model_card(cfg=p.cfg, config_hash=p.config_hash, calibration=cal, surfaces=surf, trends=trends,
-                                cells=cells, tire=p.tire, version=tiresnow.__version__)
+                                cells=cells, tire=p.tire, version=tiresnow.__version__, fitness=fitness,
+                                rigid_mode=pd.read_csv(i.rigid_mode), calibration_protocol=protocol)
         write_csv(snakemake.output.lookup, table)
+        write_csv(snakemake.output.grid, grid)
         write_json(snakemake.output.card, card)
-        log.info("model card for run %s (config %s), lookup %d rows", card["run"], p.config_hash[:12], len(table))
+        bad = card["models"]["not_fit_for_use"]
+        log.info("model card for run %s (config %s), lookup %d cells, grid %d rows; not fit for use: %s",
+                 card["run"], p.config_hash[:12], len(table), len(grid), ", ".join(bad) or "none")
 
 
 if "snakemake" not in globals():

@@ -16,15 +16,17 @@ def main(snakemake):
         set_threads(snakemake.threads)
         p = snakemake.params
         t0 = time.perf_counter()
+        depth = getattr(p, "depth_m", None)
         if p.rig == "plate":
-            bed = make_plate_bed(cfg, deep=bool(p.deep))
+            bed = make_plate_bed(cfg, deep=bool(p.deep), depth_m=depth, repeat=int(getattr(p, "bed_repeat", 0) or 0))
         else:
-            bed = make_tire_bed(cfg, int(p.repeat))
+            bed = make_tire_bed(cfg, int(p.repeat), depth_m=depth)
         wall = time.perf_counter() - t0
         with atomic_path(snakemake.output.bed) as tmp:
             bed.save(tmp)
         info = {
             "rig": p.rig, "deep": bool(p.deep), "repeat": p.repeat, "seed": int(bed.seed),
+            "bed": getattr(p, "bed_name", None),
             "size_m": list(bed.size), "height_m": float(bed.height), "n_particles": int(bed.n_particles),
             "n_bonds": int(len(bed.bond_pairs)), "surface_height_m": bed.surface_height,
             "packing_fraction": bed.packing_fraction(), "bulk_density_kg_m3": bed.bulk_density(),

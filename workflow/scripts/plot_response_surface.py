@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from _helpers import logged, save_figure
+from _helpers import logged, read_json, save_figure
 
 RULE = "plot_response_surface"
 
@@ -12,7 +12,7 @@ def main(snakemake):
         from tiresnow.analysis import figures, study
 
         runs = pd.read_csv(snakemake.input.table)
-        surf = study.fit_surfaces(runs, confidence=snakemake.params.confidence)
+        surf = study.surfaces_from_dict(read_json(snakemake.input.fit))
         fig = figures.response_surface(runs, surf["power_law"], study.PAPER["median_sinkage_mm"])
         save_figure(fig, snakemake.output.figure, snakemake.params.dpi)
 

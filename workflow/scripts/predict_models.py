@@ -1,5 +1,6 @@
 """Rule predict_models: each terramechanics model per cell at the fitted snow, errors against the
-DEM means and against the theoretical model, their summaries, and the epsilon / lambda used."""
+DEM means and against the theoretical model (identical-by-construction comparisons listed), their
+summaries, the epsilon / lambda used, and Wong's rigid-mode check per cell."""
 
 import pandas as pd
 
@@ -17,6 +18,10 @@ def main(snakemake):
         m, tire = snakemake.params.models, snakemake.params.tire
         res = study.compare_models(cells, soil, radius=tire["radius_m"], width=tire["width_m"],
                                    epsilon=m["epsilon"], rebound_ratio=m["rebound_ratio_source"])
+        p = snakemake.params
+        write_csv(snakemake.output.rigid_mode, study.rigid_mode_check(
+            cells, radius=tire["radius_m"], width=tire["width_m"], inflation_pressure=p.inflation_pressure_Pa,
+            carcass_pressure=p.carcass_pressure_Pa))
         write_csv(snakemake.output.predictions, res["predictions"])
         write_csv(snakemake.output.errors_dem, res["errors_vs_dem"])
         theory = res["errors_vs_theoretical"]
@@ -25,8 +30,9 @@ def main(snakemake):
         if res["summary_vs_theoretical"] is not None:
             parts.append(res["summary_vs_theoretical"].assign(reference="theoretical"))
         write_csv(snakemake.output.summary, pd.concat(parts, ignore_index=True))
-        meta = {k: res[k] for k in ("epsilon", "epsilon_source", "rebound_ratio_source", "radius_m", "width_m",
-                                    "skipped", "warnings")}
+        meta = {k: res[k] for k in ("epsilon", "epsilon_source", "epsilon_mode", "rebound_ratio_source", "radius_m",
+                                    "width_m", "skipped", "warnings", "by_construction")}
+        meta["bekker_file"] = str(snakemake.input.bekker)
         meta["tire"] = tire
         write_json(snakemake.output.meta, meta)
         log.info("epsilon = %.4f (%s); skipped: %s", res["epsilon"], res["epsilon_source"], res["skipped"] or "none")

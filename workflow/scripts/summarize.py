@@ -1,4 +1,7 @@
-"""Rule summarize: results/{run}/summary.md with the paper's reported numbers beside ours."""
+"""Rule summarize: results/{run}/summary.md with the paper's reported numbers beside ours. Reads the
+model errors, the fitted surfaces and the checks the analysis rules wrote; refits nothing."""
+
+from pathlib import Path
 
 import pandas as pd
 
@@ -20,10 +23,15 @@ def main(snakemake):
             predictions=pd.read_csv(i.predictions), errors_vs_dem=errors_dem, summary_vs_dem=error_summary(errors_dem),
             errors_vs_theoretical=errors_theory if len(errors_theory) else None,
         )
+        used = read_json(i.bekker_used)
+        protocol = read_json(i.bekker)
+        controls = pd.read_csv(i.controls) if i.get("controls") and Path(str(i.controls)).is_file() else None
         text = study.summary_markdown(
-            cfg=p.cfg, config_hash=p.config_hash, plates=pd.read_csv(i.plates), calibration=read_json(i.bekker),
+            cfg=p.cfg, config_hash=p.config_hash, plates=pd.read_csv(i.plates), calibration=used,
+            protocol=protocol if str(i.bekker_used) != str(i.bekker) else None,
             runs=runs, cells=pd.read_csv(i.cells), models=models,
-            surfaces=study.fit_surfaces(runs, confidence=p.confidence),
+            surfaces=study.surfaces_from_dict(read_json(i.surface)), rigid_mode=pd.read_csv(i.rigid_mode),
+            tire_controls=controls,
         )
         write_text(snakemake.output.summary, text)
 
