@@ -21,7 +21,8 @@ import numba
 from tiresnow.config import load_config
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 
-TIRE_KEYS = ("sinkage_m", "vertical_force_N", "motion_resistance_N", "traction_N", "mu_eq")
+TIRE_KEYS = ("sinkage_m", "vertical_force_N", "motion_resistance_N", "traction_N", "mu_eq", "net_traction_coefficient",
+             "rebound_ratio")  # λ at the fixed bed stations (tiresnow.rigs.measure.station_window)
 
 
 def _row(label, s, keys, ref=None):

@@ -17,7 +17,8 @@ from conftest import plate_summaries, plate_timeseries, tire_summaries, tire_tim
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEFILE = ROOT / "Snakefile"
-DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_run"}
+DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_run", "pack_tire_control_bed",
+             "tire_control_run"}
 
 
 def snakemake(*args, cwd=ROOT, check=True):
@@ -83,7 +84,7 @@ def synthetic_study(tmp_path_factory):
     shutil.copytree(ROOT / "config", work / "config")
     cfg = {
         "run": "synthetic",
-        "plate_test": {"radii_m": [0.1, 0.15, 0.2], "loads_N": [1000, 2000, 3000]},
+        "plate_test": {"radii_m": [0.1, 0.15, 0.2], "loads_N": [1000, 2000, 3000], "bed_repeats": 1},
         "tire_test": {"loads_N": [3000, 4000, 5000], "slips": [0.05, 0.1, 0.15], "repeats": 2},
         "export": {"lookup_n_loads": 4, "lookup_n_slips": 3},
         "figures": {"dpi": 50},
@@ -116,6 +117,7 @@ def synthetic_study(tmp_path_factory):
         write_run(r / "tire" / f"load{token(s['load_N'])}N_slip{token(s['slip'])}_rep{s['repeat']}", s, tire_timeseries(s))
     dry = snakemake("-n", "--cores", "2", "--configfile", "synthetic.yaml", cwd=work)
     counts = job_counts(dry.stdout + dry.stderr)
+    assert not DEM_RULES & set(counts), f"the synthetic study would run DEM jobs: {counts}"  # never start them
     snakemake("--cores", "2", "--configfile", "synthetic.yaml", cwd=work)
     return work, r, counts
 

@@ -238,8 +238,14 @@ class QuadraticSurfaceFit:
 
     @property
     def f_pvalue(self) -> float:
-        """p-value of the overall F (or, cluster-robust, Wald) test: all slopes zero."""
-        return float(np.asarray(self.result.f_pvalue).ravel()[0])
+        """p-value of the overall F (or, cluster-robust, Wald) test: all slopes zero. With fewer
+        clusters than slopes the cluster Wald test has rank clusters - 1 (statsmodels warns; the
+        warning is silenced here and the p-value is only indicative then)."""
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return float(np.asarray(self.result.f_pvalue).ravel()[0])
 
     @property
     def params(self) -> pd.Series:
