@@ -150,7 +150,10 @@ def test_synthetic_study_outputs_are_consistent(synthetic_study):
     assert card["run"] == "synthetic" and len(card["config_hash"]) == 64
     assert card["sinkage_quadratic"] is not None  # 3 x 3 levels: the quadratic surface is identified
     lookup = pd.read_csv(r / "export" / "lookup_table.csv")
-    assert len(lookup) == 9 and lookup.notna().all().all()  # one row per DEM cell
+    assert len(lookup) == 9  # one row per DEM cell
+    ci = [c for c in lookup.columns if c.endswith(("_ci_lower", "_ci_upper"))]
+    assert lookup.drop(columns=ci).notna().all().all()
+    assert (lookup[ci].isna().any(axis=1) == (lookup["n_runs"] < 2)).all()  # no interval from one run
     grid = pd.read_csv(r / "export" / "lookup_grid.csv")
     assert len(grid) == 4 * 3 and grid.notna().all().all()
     assert set(card["models"]["fit_for_use"]) | set(card["models"]["not_fit_for_use"])
