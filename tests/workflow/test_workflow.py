@@ -108,9 +108,9 @@ def synthetic_study(tmp_path_factory):
         write_run(r / "plate" / "tiredepth" / f"radius{token(s['radius_m'])}m_load{token(s['load_N'])}N", s,
                   plate_timeseries(s))
     (beds / "tire_deep.npz").write_bytes(b"synthetic")
-    (beds / "tire_deep.json").write_text(json.dumps({"deep": True, "repeat": 0, "bulk_density_kg_m3": 320.0}))
+    (beds / "tire_deep.json").write_text(json.dumps({"deep": True, "repeat": 0, "bulk_density_kg_m3": 320.0,
+                                                     "height_m": 0.24}))
     (control,) = [c for c in tire_summaries(loads=(5000,), slips=(0.05,), repeats=1, seed=7)]
-    control["bed_depth_m"] = 0.24
     write_run(r / "tire_control" / "deep" / "load5000N_slip0.05", control, tire_timeseries(control))
     for s in tire_summaries(loads=(3000, 4000, 5000), slips=(0.05, 0.1, 0.15), repeats=2,
                             unsteady={(4000.0, 0.1, 1)}):

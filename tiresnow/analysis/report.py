@@ -146,17 +146,18 @@ def summary_markdown(*, cfg: Mapping, config_hash: str, plates: pd.DataFrame, ca
     if "sinkage_drift_m" in used and len(used):
         lines.append(f"- steady-state drift of the sinkage over each run's window: median "
                      f"{used['sinkage_drift_m'].median() * 1e3:.2f} mm, max {used['sinkage_drift_m'].max() * 1e3:.2f} mm "
-                     f"(bound {used['sinkage_drift_tolerance_m'].max() * 1e3:.2f} mm: max(3 % of the mean, 0.1 grain "
-                     f"radius); the paper's slip effect is 2–3 mm)")
+                     f"(bound {used['sinkage_drift_tolerance_m'].max() * 1e3:.2f} mm: max("
+                     f"{cfg['tire_test']['steady_drift_fraction']:.0%} of the mean, "
+                     f"{cfg['tire_test']['steady_drift_grain_fraction']:g} grain radius); the paper's slip effect is 2–3 mm)")
     if "support_force_N" in used and len(used):
         dev = (used["support_force_N"] / used["vertical_force_N"] - 1).abs().max()
         lines.append(f"- load through the bed (wall reactions − bed weight) vs the tire's vertical force: "
-                     f"within {dev:.1%} in every steady run")
+                     f"within {dev:.2%} in every steady run")
     if "rut_columns" in used:
         n_lam = int(np.isfinite(used["rebound_ratio"]).sum())
         lines.append(f"- λ read at fixed bed stations driven over in steady state: {n_lam} of {len(used)} steady "
-                     f"runs (median {int(used['rut_columns'].median())} surface columns); the others' window was "
-                     f"too short")
+                     f"runs (median {int(used['rut_columns'].median())} surface columns)"
+                     + ("" if n_lam == len(used) else "; the others had too little steady travel left for the window"))
     dem_wall = float(plates["wall_time_s"].sum() + runs["wall_time_s"].sum()) if "wall_time_s" in runs else float("nan")
     lines.append(f"- DEM wall time, sum over runs: {dem_wall / 60:.1f} min"
                  + (f"; workflow benchmarks total {wall_time_s / 60:.1f} min" if wall_time_s else ""))
@@ -245,8 +246,9 @@ def summary_markdown(*, cfg: Mapping, config_hash: str, plates: pd.DataFrame, ca
     else:
         lines.append(f"Quadratic surface skipped: {surfaces.get('quadratic_skipped')}.")
     lines += ["", "## Files", "",
-              "`calibration/` plate table, Bekker fit; `tire/steady_state.*` every tire run; `analysis/` model "
-              "predictions and errors, response surfaces; `figures/`; `export/model_card.json` + "
-              "`export/lookup_table.csv`; each DEM run's directory holds `timeseries.csv`, `summary.json`, "
+              "`calibration/` plate table, Bekker fits (`bekker.json` protocol, `bekker_tiredepth.json` like for "
+              "like); `tire/steady_state.*` every tire run, `tire/controls.csv`; `analysis/` model predictions "
+              "and errors, `rigid_mode.csv`, response surfaces; `figures/`; `export/model_card.json` + "
+              "`export/lookup_table.csv` (DEM cells, models beside them) + `export/lookup_grid.csv`; each DEM run's directory holds `timeseries.csv`, `summary.json`, "
               "`recording.rrd` (open with `rerun <file>`).", ""]
     return "\n".join(lines)

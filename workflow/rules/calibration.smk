@@ -134,6 +134,7 @@ rule collect_tire_controls:
     """The deep-bed tire control against its twin on the study bed (repeat 0)."""
     input:
         controls=tire_control_summaries,
+        bed=f"{RDIR}/beds/tire_deep.json",
         table=f"{RDIR}/tire/steady_state.csv",
     output:
         table=f"{RDIR}/tire/controls.csv",

@@ -13,6 +13,7 @@ def main(snakemake):
         import numpy as np
 
         runs = pd.read_csv(snakemake.input.table)
+        depth = float(read_json(snakemake.input.bed)["height_m"])
         rows = []
         for path in snakemake.input.controls:
             c = read_json(path)
@@ -20,7 +21,7 @@ def main(snakemake):
                         & (runs["repeat"] == 0)]
             z = float(twin["sinkage_m"].iloc[0]) if len(twin) else float("nan")
             rows.append({"load_N": c["load_N"], "slip": c["slip"], "steady": c["steady"],
-                         "bed_depth_deep_m": c.get("bed_depth_m", float("nan")),
+                         "bed_depth_deep_m": depth,
                          "sinkage_deep_m": c["sinkage_m"], "sinkage_standard_m": z,
                          "relative_change": (c["sinkage_m"] - z) / z if z > 0 else float("nan"),
                          "motion_resistance_deep_N": c["motion_resistance_N"],
