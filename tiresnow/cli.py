@@ -2,7 +2,7 @@
 
     tiresnow plate --radius 0.1 --load 3000 --out DIR [--config FILE ...] [--deep]
     tiresnow tire  --load 4000 --slip 0.10 --seed 3 --out DIR [--config FILE ...]
-    tiresnow view  RUN_DIR
+    tiresnow view  RUN_DIR [--web [--port 9090] [--grpc-port 9876]]
     tiresnow warmup
 
 Same code path as the workflow (``tiresnow.rigs``). Configs are merged left to right over
@@ -55,6 +55,18 @@ def _nonneg_int(text):
     return x
 
 
+def _port(name):
+    def parse(text):
+        try:
+            x = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer in [1, 65535], got {text!r}") from None
+        if not 1 <= x <= 65535:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer in [1, 65535], got {text!r}")
+        return x
+    return parse
+
+
 def parser():
     ap = _Parser(prog="tiresnow", description="tire-snow DEM rigs (one run outside Snakemake)")
     sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -74,6 +86,11 @@ def parser():
     t.add_argument("--out", type=Path, required=True, help="run directory")
     v = sub.add_parser("view", help="open a run's recording in the rerun viewer (127.0.0.1 only)")
     v.add_argument("run_dir", type=Path)
+    v.add_argument("--web", action="store_true",
+                   help="serve rerun's web viewer on 127.0.0.1 instead of opening a window (headless machines)")
+    v.add_argument("--port", type=_port("--port"), default=9090, help="web viewer's HTTP port (default 9090)")
+    v.add_argument("--grpc-port", type=_port("--grpc-port"), default=9876,
+                   help="port serving the recording to the web page (default 9876)")
     sub.add_parser("warmup", help="compile the DEM kernels once")
     return ap
 
@@ -98,7 +115,7 @@ def main(argv=None):
         from tiresnow.rigs import view
 
         try:
-            return view(args.run_dir)
+            return view(args.run_dir, web=args.web, web_port=args.port, grpc_port=args.grpc_port)
         except (FileNotFoundError, ValueError) as exc:
             return _fail(str(exc))
     from tiresnow import rigs
