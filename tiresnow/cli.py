@@ -147,6 +147,7 @@ def main(argv=None):
         return _fail(str(exc))
     for key in sorted(summary):
         print(f"{key:28s} {summary[key]}")
+    print(f"{'picture (last frame)':28s} {args.out / 'snapshot.png'}")
     return 0
 
 

@@ -45,6 +45,7 @@ def test_outputs_are_complete_and_consistent(runs):
     assert ts["time_s"].is_monotonic_increasing and ts["time_s"].iloc[-1] == pytest.approx(s["sim_time_s"], abs=0.01)
     assert s["pressure_Pa"] == pytest.approx(1000.0 / (math.pi * 0.07**2))
     assert not list(d.glob(".*tmp*"))  # no temporary left behind
+    assert (d / "snapshot.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"  # the last-frame picture
     rrd = summarize_rrd(d / "recording.rrd")
     assert {"/particles", "/bodies/plate", "/plots/depth_m", "/plots/contact_force_N"} <= set(rrd["entities"])
     assert rrd["frames"]["/particles"] >= 5 and rrd["frames"]["/plots/depth_m"] == len(ts)

@@ -44,6 +44,7 @@ def test_time_series_and_recording(run):
     drive = ts[ts["time_s"] > 0.15]
     v = np.diff(drive["x_m"]) / np.diff(drive["time_s"])
     assert np.allclose(v, 3.0, rtol=1e-6)
+    assert (d / "snapshot.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"  # the last-frame picture
     rrd = summarize_rrd(d / "recording.rrd")
     assert {"/particles", "/bodies/tire", "/plots/sinkage_m", "/plots/vertical_force_N"} <= set(rrd["entities"])
     assert rrd["frames"]["/particles"] >= 5 and rrd["size_bytes"] < 5e6

@@ -87,6 +87,9 @@ def write_run(directory: Path, summary: dict, series: pd.DataFrame):
     (directory / "summary.json").write_text(json.dumps(summary))
     series.to_csv(directory / "timeseries.csv", index=False)
     (directory / "recording.rrd").write_bytes(b"synthetic")
+    from matplotlib.image import imsave
+
+    imsave(directory / "snapshot.png", np.zeros((2, 2, 3)))  # the run's picture (a real, tiny PNG)
 
 
 @pytest.fixture

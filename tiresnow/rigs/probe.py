@@ -1,6 +1,9 @@
-"""The rigs' observer: samples named quantities, feeds the rerun recorder, prints progress."""
+"""The rigs' observer: samples named quantities, feeds the rerun recorder, prints progress, and
+keeps what the run's last-frame picture needs (``snapshot.png``, :mod:`tiresnow.rigs.snapshot`)."""
 
 from __future__ import annotations
+
+import numpy as np
 
 from tiresnow.dem.observers import ProgressLine, TimeSeriesProbe
 
@@ -21,6 +24,9 @@ class RigProbe(TimeSeriesProbe):
         self.recorder = recorder
         self.body = body
         self.body_name = body_name
+        self.color_by = recorder.color_by if recorder is not None else "displacement_z"
+        self.sim = None  # the simulation observed, and its grains at the first sample (the reference)
+        self.reference_positions = None
 
     def attach_body_mesh(self, sim, color):
         if self.recorder is None or self.body is None:
@@ -31,6 +37,9 @@ class RigProbe(TimeSeriesProbe):
 
     def __call__(self, sim):
         super().__call__(sim)
+        if self.reference_positions is None:
+            self.sim = sim
+            self.reference_positions = sim.positions.copy()
         rec = self.recorder
         if rec is None:
             return
@@ -60,6 +69,8 @@ def attach_probe(sim, cfg, out_dir, quantities, *, duration_s, body, body_name, 
     0.05 s of simulated time. Returns ``(probe, every)``, ``every`` the probe's step interval."""
     tmp, final = io.recording_paths(out_dir)
     probe = RigProbe(quantities, make_recorder(cfg, tmp, duration_s), body=body, body_name=body_name)
+    probe.color_by = cfg["recording"]["color_by"]
+    probe.label = label or ""
     probe.recording_paths = (tmp, final)
     probe.attach_body_mesh(sim, color=color)
     every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
@@ -69,11 +80,28 @@ def attach_probe(sim, cfg, out_dir, quantities, *, duration_s, body, body_name, 
     return probe, every
 
 
-def finish_run(out_dir, probe, columns, summary):
+def write_run_snapshot(path, probe, title=""):
+    """``snapshot.png``: the last frame (side section, top view) coloured like the recording."""
+    from .snapshot import write_snapshot
+
+    sim = probe.sim
+    body = None
+    if probe.body is not None:
+        b, view = sim.bodies[probe.body], sim.body(probe.body)
+        body = {"radius": b.radius, "half_width": b.half_width, "edge_radius": b.edge_radius,
+                "position": np.array(view.position), "rotation": np.array(view.rotation)}
+    write_snapshot(path, sim.positions, sim.radii, probe.reference_positions, velocities=sim.velocities,
+                   body=body, color_by=probe.color_by,
+                   title=title or ", ".join(filter(None, (getattr(probe, "label", ""), f"t = {sim.time:.3f} s"))))
+
+
+def finish_run(out_dir, probe, columns, summary, title=""):
     """Write a run's outputs atomically: time series, then the recording under its final name,
-    then ``summary.json`` last (its presence marks a complete run)."""
+    the last-frame picture, then ``summary.json`` last (its presence marks a complete run)."""
     io.write_csv(out_dir / "timeseries.csv", columns)
     if probe.recorder is not None:
         probe.recorder.close()
         io.finish_recording(*probe.recording_paths)
+    if probe.sim is not None:
+        write_run_snapshot(out_dir / "snapshot.png", probe, title)
     io.write_json(out_dir / "summary.json", summary)

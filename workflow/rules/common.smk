@@ -89,8 +89,12 @@ TIRE_RUN = f"{RDIR}/tire/load{{load}}N_slip{{slip}}_rep{{repeat}}"
 
 
 def run_outputs(run_dir):
-    """The files a rig writes into a run directory (the recording only when enabled)."""
-    out = {"summary": f"{run_dir}/summary.json", "timeseries": f"{run_dir}/timeseries.csv"}
+    """The files a rig writes into a run directory (the recording only when enabled); the
+    last-frame picture is linked from the HTML report, one entry per run."""
+    out = {"summary": f"{run_dir}/summary.json", "timeseries": f"{run_dir}/timeseries.csv",
+           "snapshot": report(f"{run_dir}/snapshot.png", caption="../report/dem_run_snapshot.rst",
+                              category="DEM runs", subcategory="plate, {bed} bed" if "{bed}" in run_dir else "tire",
+                              labels={"run": run_dir.rsplit("/", 1)[-1]})}
     if RECORDING:
         out["recording"] = f"{run_dir}/recording.rrd"
     return out
@@ -145,6 +149,7 @@ FIGURES = [
     "plate_sinkage", "pressure_sinkage", "sinkage_time", "sinkage_boxplot", "forces_vs_slip",
     "friction_vs_slip", "response_surface",
 ]
+FIGURES += ["dem_plate_snapshot", "dem_tire_snapshot"]  # the paper's DEM-snow figure kinds (report.smk)
 
 
 def study_targets():

@@ -159,3 +159,40 @@ rule summarize:
         ENV
     script:
         "../scripts/summarize.py"
+
+
+# --- the paper's DEM-snow figure kinds: one representative plate and tire run's last frame -----
+
+
+def representative_runs():
+    """(plate run dir, tire run dir) shown in figures/dem_*_snapshot.png: the plate of smallest
+    radius under the largest load on the standard bed (the deepest sinkage), the tire at the middle
+    load and middle slip of the design, repeat 0."""
+    p, t = config["plate_test"], config["tire_test"]
+    loads, slips = sorted(t["loads_N"]), sorted(t["slips"])
+    return (plate_dir("standard", min(p["radii_m"]), max(p["loads_N"])),
+            tire_dir(loads[len(loads) // 2], slips[len(slips) // 2], 0))
+
+
+rule dem_snapshots:
+    """The run pictures (snapshot.png: side section and top view of the last frame) of the
+    representative plate and tire runs, as study figures."""
+    input:
+        plate=f"{representative_runs()[0]}/snapshot.png",
+        tire=f"{representative_runs()[1]}/snapshot.png",
+    output:
+        plate=report(
+            f"{RDIR}/figures/dem_plate_snapshot.png",
+            caption="../report/dem_plate_snapshot.rst",
+            category="DEM snow",
+        ),
+        tire=report(
+            f"{RDIR}/figures/dem_tire_snapshot.png",
+            caption="../report/dem_tire_snapshot.rst",
+            category="DEM snow",
+        ),
+    log:
+        f"{LOGS}/dem_snapshots.log",
+    localrule: True
+    shell:
+        "(cp {input.plate} {output.plate} && cp {input.tire} {output.tire}) 2> {log}"
