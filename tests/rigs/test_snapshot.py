@@ -85,3 +85,34 @@ def test_picture_is_coloured_by_displacement_like_the_recording(tmp_path):
 
     path = write_snapshot(tmp_path / "snapshot.png", pos, r, ref, dpi=60)
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and not list(tmp_path.glob(".*tmp*"))
+
+
+def test_frames_read_back_from_a_recording_are_the_ones_logged(tmp_path):
+    """read_frames returns each logged frame's time, positions, radii, colours and body pose."""
+    from tiresnow.rigs.meshes import rounded_cylinder_mesh
+    from tiresnow.rigs.recording import RunRecorder
+    from tiresnow.rigs.snapshot import read_frames, sequence_figure
+
+    ref, r = lattice(nx=10, ny=5)
+    rot = _tire_rotation()
+    path = tmp_path / "recording.rrd"
+    logged = []
+    with RunRecorder(path, frame_interval_s=0.01) as rec:
+        v, f = rounded_cylinder_mesh(0.1, 0.03, 0.01, axis="z")
+        rec.log_static_body("tire", v, f, color=(40, 40, 40))
+        for k in range(4):
+            t = 0.01 * k
+            pos = ref + [0.0, 0.0, -0.02 * k]
+            rec.log_particles(t, pos, r)
+            rec.log_body_pose("tire", t, [0.1 * k, 0.05, 0.2], rot)
+            logged.append((t, pos, rec._colors(pos[:, 2] - ref[:, 2])))
+    frames, mesh = read_frames(path, body="tire")
+    assert len(frames) == 4 and mesh.shape == v.shape
+    for fr, (t, pos, colours) in zip(frames, logged):
+        assert fr["time_s"] == pytest.approx(t, abs=1e-9)
+        assert np.allclose(fr["positions"], pos, atol=1e-6) and np.allclose(fr["radii"], r)
+        assert np.array_equal(fr["colors"], colours)
+        assert np.allclose(fr["position"], [0.1 * round(t / 0.01), 0.05, 0.2], atol=1e-6)
+        assert np.allclose(fr["rotation"], rot, atol=1e-6)
+    fig = sequence_figure(frames, mesh, n=3)
+    assert [ax.get_title(loc="left") for ax in fig.axes] == ["t = 0.000 s", "t = 0.020 s", "t = 0.030 s"]

@@ -104,4 +104,6 @@ def finish_run(out_dir, probe, columns, summary, title=""):
         io.finish_recording(*probe.recording_paths)
     if probe.sim is not None:
         write_run_snapshot(out_dir / "snapshot.png", probe, title)
+    for stale in out_dir.glob(".*.tmp-*"):  # a killed earlier attempt's temporaries (ours are renamed)
+        stale.unlink(missing_ok=True)
     io.write_json(out_dir / "summary.json", summary)

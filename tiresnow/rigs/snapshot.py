@@ -182,3 +182,93 @@ def write_snapshot(path, positions, radii, reference_positions, *, dpi=80, **kwa
     fig.savefig(tmp, dpi=dpi, format="png")
     os.replace(tmp, path)
     return path
+
+
+# ------------------------------------------------------------------ a run's course, from its recording
+
+
+def read_frames(rrd_path, body="tire"):
+    """The particle frames of a recording with the body's pose at each, oldest first.
+
+    Returns ``(frames, mesh)``: ``frames`` a list of dicts ``time_s``, ``positions`` (K, 3) m,
+    ``radii`` (K,) m, ``colors`` (K, 4) uint8 (the recorded colours), ``position`` (3,) and
+    ``rotation`` (3, 3) of ``bodies/<body>`` at that time (None without one); ``mesh`` the body's
+    vertices in its own frame (V, 3) or None.
+    """
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(Path(rrd_path))
+    store = reader.recordings()[0]
+    points, poses, mesh = {}, {}, None
+    for chunk in reader.stream(store=store):
+        batch = chunk.to_record_batch()
+        if chunk.entity_path == "/particles" and not chunk.is_static:
+            names = batch.schema.names
+            for i, t in enumerate(batch.column("sim_time").cast("int64").to_pylist()):
+                pos = np.asarray(batch.column("Points3D:positions")[i].values.flatten().to_numpy()).reshape(-1, 3)
+                rgba = np.asarray(batch.column("Points3D:colors")[i].values.to_numpy(), dtype=">u4")
+                rad = None
+                if "Points3D:radii" in names and batch.column("Points3D:radii")[i].is_valid:
+                    rad = np.asarray(batch.column("Points3D:radii")[i].values.to_numpy())
+                points[t] = (pos, rgba.view(np.uint8).reshape(-1, 4), rad)
+        elif chunk.entity_path == f"/bodies/{body}":
+            if chunk.is_static:
+                mesh = np.asarray(batch.column("Mesh3D:vertex_positions")[0].values.flatten().to_numpy()).reshape(-1, 3)
+                continue
+            for i, t in enumerate(batch.column("sim_time").cast("int64").to_pylist()):
+                tr = np.asarray(batch.column("Transform3D:translation")[i].values.flatten().to_numpy(), float)
+                m = np.asarray(batch.column("Transform3D:mat3x3")[i].values.flatten().to_numpy(), float)
+                poses[t] = (tr, m.reshape(3, 3).T)  # rerun stores the matrix column by column
+    frames, radii = [], None
+    for t in sorted(points):
+        pos, rgba, rad = points[t]
+        radii = rad if rad is not None else radii
+        pose = poses.get(t)
+        frames.append({"time_s": t * 1e-9, "positions": pos, "radii": radii, "colors": rgba,
+                       "position": None if pose is None else pose[0],
+                       "rotation": None if pose is None else pose[1]})
+    return frames, mesh
+
+
+def sequence_figure(frames, mesh, *, n=3, title=""):
+    """Side views of a run at ``n`` evenly spaced recorded frames (the first, ..., the last),
+    the paper's "movement process" kind: the recorded grains under the body's track (within the
+    body's half-width of its mid-plane), in their recorded colours, and the body's silhouette."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.collections import EllipseCollection
+    from matplotlib.figure import Figure
+    from scipy.spatial import ConvexHull
+
+    if not frames:
+        raise ValueError("the recording holds no particle frames")
+    picks = sorted({round(k * (len(frames) - 1) / max(n - 1, 1)) for k in range(n)})
+    fig = Figure(figsize=(8.0, 1.9 * len(picks) + 0.4), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(len(picks), 1, sharex=True, squeeze=False)[:, 0]
+    all_pos = np.concatenate([f["positions"] for f in frames])
+    x0, x1 = all_pos[:, 0].min(), all_pos[:, 0].max()
+    z0, z1 = all_pos[:, 2].min(), all_pos[:, 2].max()
+    half = 0.5 * np.ptp(mesh[:, 2]) if mesh is not None else np.inf  # body frame: axis = z
+    for ax, k in zip(axes, picks):
+        f = frames[k]
+        pos, rad = f["positions"], f["radii"]
+        y_mid = f["position"][1] if f["position"] is not None else np.median(pos[:, 1])
+        sel = np.flatnonzero(np.abs(pos[:, 1] - y_mid) < half)
+        sel = sel[np.argsort(-np.abs(pos[sel, 1] - y_mid))]  # those nearest the mid-plane on top
+        d = 2.0 * rad[sel]
+        ax.add_collection(EllipseCollection(d, d, np.zeros(len(sel)), units="xy", offsets=pos[sel][:, [0, 2]],
+                                            offset_transform=ax.transData, facecolors=f["colors"][sel] / 255.0,
+                                            edgecolors="none"))
+        if mesh is not None and f["position"] is not None:
+            w = mesh @ f["rotation"].T + f["position"]
+            ring = w[:, [0, 2]][ConvexHull(w[:, [0, 2]]).vertices]
+            ax.fill(ring[:, 0], ring[:, 1], facecolor=(0.2, 0.2, 0.2, 0.25), edgecolor="black", lw=1.0)
+        ax.set_aspect("equal")
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(z0 - 0.01, z1 + 0.12 * (x1 - x0))
+        ax.set_ylabel("z [m]")
+        ax.set_title(f"t = {f['time_s']:.3f} s", fontsize=9, loc="left")
+    axes[-1].set_xlabel("x [m]")
+    if title:
+        fig.suptitle(title, fontsize=10)
+    return fig

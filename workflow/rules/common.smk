@@ -143,13 +143,27 @@ DEM_THREADS = config["dem"]["threads"]
 RES = config["resources"]
 
 
+def representative_runs():
+    """(plate run dir, tire run dir) shown in figures/dem_*_snapshot.png: the plate of smallest
+    radius under the largest load on the standard bed (the deepest sinkage), the tire at the middle
+    load and middle slip of the design, repeat 0."""
+    p, t = config["plate_test"], config["tire_test"]
+    loads, slips = sorted(t["loads_N"]), sorted(t["slips"])
+    return (plate_dir("standard", min(p["radii_m"]), max(p["loads_N"])),
+            tire_dir(loads[len(loads) // 2], slips[len(slips) // 2], 0))
+
+
+REPRESENTATIVE_PLATE, REPRESENTATIVE_TIRE = representative_runs()
+
+
 # --- targets ---------------------------------------------------------------------------------
 
 FIGURES = [
     "plate_sinkage", "pressure_sinkage", "sinkage_time", "sinkage_boxplot", "forces_vs_slip",
     "friction_vs_slip", "response_surface",
 ]
-FIGURES += ["dem_plate_snapshot", "dem_tire_snapshot"]  # the paper's DEM-snow figure kinds (report.smk)
+FIGURES += ["dem_plate_snapshot", "dem_tire_snapshot"] + (["dem_tire_sequence"] if RECORDING else [])
+# ^ the paper's DEM-snow figure kinds (report.smk); the sequence is read from a recording
 
 
 def study_targets():

@@ -164,22 +164,12 @@ rule summarize:
 # --- the paper's DEM-snow figure kinds: one representative plate and tire run's last frame -----
 
 
-def representative_runs():
-    """(plate run dir, tire run dir) shown in figures/dem_*_snapshot.png: the plate of smallest
-    radius under the largest load on the standard bed (the deepest sinkage), the tire at the middle
-    load and middle slip of the design, repeat 0."""
-    p, t = config["plate_test"], config["tire_test"]
-    loads, slips = sorted(t["loads_N"]), sorted(t["slips"])
-    return (plate_dir("standard", min(p["radii_m"]), max(p["loads_N"])),
-            tire_dir(loads[len(loads) // 2], slips[len(slips) // 2], 0))
-
-
 rule dem_snapshots:
     """The run pictures (snapshot.png: side section and top view of the last frame) of the
     representative plate and tire runs, as study figures."""
     input:
-        plate=f"{representative_runs()[0]}/snapshot.png",
-        tire=f"{representative_runs()[1]}/snapshot.png",
+        plate=f"{REPRESENTATIVE_PLATE}/snapshot.png",
+        tire=f"{REPRESENTATIVE_TIRE}/snapshot.png",
     output:
         plate=report(
             f"{RDIR}/figures/dem_plate_snapshot.png",
@@ -194,5 +184,34 @@ rule dem_snapshots:
     log:
         f"{LOGS}/dem_snapshots.log",
     localrule: True
+    conda:
+        ENV
     shell:
         "(cp {input.plate} {output.plate} && cp {input.tire} {output.tire}) 2> {log}"
+
+
+rule dem_tire_sequence:
+    """The representative tire run at its first, middle and last recorded frame (from its
+    recording: the recorded grains and colours)."""
+    input:
+        recording=f"{REPRESENTATIVE_TIRE}/recording.rrd",
+    output:
+        figure=report(
+            f"{RDIR}/figures/dem_tire_sequence.png",
+            caption="../report/dem_tire_sequence.rst",
+            category="DEM snow",
+        ),
+    log:
+        f"{LOGS}/dem_tire_sequence.log",
+    benchmark:
+        f"{BENCH}/dem_tire_sequence.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    params:
+        dpi=config["figures"]["dpi"],
+        title=f"tire run {REPRESENTATIVE_TIRE.rsplit('/', 1)[-1]}",
+    conda:
+        ENV
+    script:
+        "../scripts/plot_dem_sequence.py"

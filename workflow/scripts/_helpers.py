@@ -10,6 +10,7 @@ workflow run) and runs the script on it. Each script's rule is named in its ``RU
 from __future__ import annotations
 
 import contextlib
+import glob
 import json
 import logging
 import os
@@ -31,6 +32,9 @@ def atomic_path(path):
     final name is therefore always complete."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    # one job writes an output at a time, so an older temporary of it is a killed attempt's
+    for stale in path.parent.glob(f".{glob.escape(path.stem)}.*.part{glob.escape(path.suffix)}"):
+        stale.unlink(missing_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".part{path.suffix}", dir=path.parent)
     os.close(fd)
     try:
