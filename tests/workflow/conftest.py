@@ -86,9 +86,17 @@ def write_run(directory: Path, summary: dict, series: pd.DataFrame):
     directory.mkdir(parents=True, exist_ok=True)
     (directory / "summary.json").write_text(json.dumps(summary))
     series.to_csv(directory / "timeseries.csv", index=False)
-    (directory / "recording.rrd").write_bytes(b"synthetic")
     from matplotlib.image import imsave
 
+    from tiresnow.rigs.meshes import rounded_cylinder_mesh
+    from tiresnow.rigs.recording import RunRecorder
+
+    with RunRecorder(directory / "recording.rrd") as rec:  # a real, tiny recording: 2 frames
+        rec.log_static_body("tire", *rounded_cylinder_mesh(0.3, 0.1, 0.03, axis="z"), color=(40, 40, 40))
+        grains = np.random.default_rng(0).uniform([0, 0, 0], [1, 0.3, 0.1], (50, 3))
+        for t in (0.0, 0.1):
+            rec.log_particles(t, grains, 0.007)
+            rec.log_body_pose("tire", t, [0.3 + t, 0.15, 0.38], np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0.0]]))
     imsave(directory / "snapshot.png", np.zeros((2, 2, 3)))  # the run's picture (a real, tiny PNG)
 
 
