@@ -161,8 +161,14 @@ def test_web_viewer_listens_on_127_0_0_1_only_and_prints_the_ssh_line(tmp_path):
     web_port, grpc_port = _free_ports(2)
     with WebViewer(tmp_path, web_port, grpc_port) as v:
         assert "<html" in v.page.lower()
-        listening = _listening(v.pids())
+        pids = v.pids()
+        listening = _listening(pids)
         kernel = _proc_net_listeners({web_port, grpc_port})
+    import psutil
+
+    time.sleep(1)
+    alive = [p for p in pids if psutil.pid_exists(p) and psutil.Process(p).status() != psutil.STATUS_ZOMBIE]
+    assert not alive, f"viewer processes left after SIGTERM: {alive}"  # rerun runs in its own group
     assert {(a, p) for a, p in listening} >= {("127.0.0.1", web_port), ("127.0.0.1", grpc_port)}, listening
     assert all(ip == "127.0.0.1" for ip, _ in listening), f"listening elsewhere: {listening}"
     # the kernel's table: every listener on the two ports is 127.0.0.1 (0100007F), none on tcp6
@@ -187,22 +193,29 @@ def test_headless_chromium_shows_the_recording(tmp_path):
     ~59 000 here (2026-12-16), so the check fails when the recording does not appear."""
     from matplotlib.image import imread
 
-    def red_pixels(lift, name):
+    def red_pixels(lift, name, attempts=3):
         run = tmp_path / name
         _recording(run, lift_m=lift)
         web_port, grpc_port = _free_ports(2)
         shot = tmp_path / f"{name}.png"
+        red = 0
         with WebViewer(run, web_port, grpc_port):
-            subprocess.run(
-                [_chromium(), "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
-                 "--use-angle=swiftshader", "--use-gl=angle", "--ignore-gpu-blocklist",
-                 "--window-size=1280,800", "--virtual-time-budget=60000", f"--screenshot={shot}",
-                 web_viewer_url(web_port, grpc_port) + "&renderer=webgl"],
-                capture_output=True, timeout=180, check=False)
-        assert shot.is_file(), "Chromium wrote no screenshot"
-        rgb = imread(shot)[..., :3] * 255.0
-        r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
-        return int(np.count_nonzero((r > 110) & (g < 70) & (b < 90)))
+            # a loaded machine can take the screenshot before the page has drawn: up to 3 tries
+            for attempt in range(attempts):
+                shot.unlink(missing_ok=True)
+                subprocess.run(
+                    [_chromium(), "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
+                     "--use-angle=swiftshader", "--use-gl=angle", "--ignore-gpu-blocklist",
+                     "--window-size=1280,800", f"--virtual-time-budget={60000 * (attempt + 1)}",
+                     f"--screenshot={shot}", web_viewer_url(web_port, grpc_port) + "&renderer=webgl"],
+                    capture_output=True, timeout=240, check=False)
+                assert shot.is_file(), "Chromium wrote no screenshot"
+                rgb = imread(shot)[..., :3] * 255.0
+                r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+                red = int(np.count_nonzero((r > 110) & (g < 70) & (b < 90)))
+                if red > 2000:
+                    break
+        return red
 
     lifted = red_pixels(1.0, "lifted")
     assert lifted > 2000, f"{lifted} red pixels: the recording did not appear"

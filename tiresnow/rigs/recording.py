@@ -60,6 +60,7 @@ import getpass
 import math
 import os
 import re
+import signal
 import socket
 import subprocess
 import sys
@@ -608,7 +609,7 @@ def web_viewer_url(web_port: int = DEFAULT_WEB_PORT, grpc_port: int = DEFAULT_GR
 def ssh_forward_line(web_port: int = DEFAULT_WEB_PORT, grpc_port: int = DEFAULT_GRPC_PORT) -> str:
     """The ssh command that forwards both viewer ports from this machine to a workstation."""
     return (f"ssh -N -L {web_port}:{LOCALHOST}:{web_port} -L {grpc_port}:{LOCALHOST}:{grpc_port} "
-            f"{getpass.getuser()}@{socket.getfqdn()}")
+            f"{getpass.getuser()}@{socket.gethostname()}")
 
 
 def viewer_command(
@@ -666,7 +667,26 @@ def view(
           f"  {web_viewer_url(web_port, grpc_port)}\n"
           f"from another machine, forward both ports first, then open the same address there:\n"
           f"  {ssh_forward_line(web_port, grpc_port)}", flush=True)
+    # its own process group: `python -m rerun` runs the viewer binary as a child, and both go
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, start_new_session=True)
+
+    def stop(signum, frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, stop)  # a SIGTERM stops the server too, no orphan
     try:
-        return subprocess.call(cmd, stdout=subprocess.DEVNULL)
+        return proc.wait()
     except KeyboardInterrupt:
         return 0
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            try:
+                os.killpg(proc.pid, sig)
+            except ProcessLookupError:
+                break
+            try:
+                proc.wait(10)
+                break
+            except subprocess.TimeoutExpired:
+                continue
