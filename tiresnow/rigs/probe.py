@@ -25,6 +25,7 @@ class RigProbe(TimeSeriesProbe):
         self.body = body
         self.body_name = body_name
         self.color_by = recorder.color_by if recorder is not None else "displacement_z"
+        self.label = ""  # the run's name, for the picture's title
         self.sim = None  # the simulation observed, and its grains at the first sample (the reference)
         self.reference_positions = None
 
@@ -70,7 +71,7 @@ def attach_probe(sim, cfg, out_dir, quantities, *, duration_s, body, body_name, 
     tmp, final = io.recording_paths(out_dir)
     probe = RigProbe(quantities, make_recorder(cfg, tmp, duration_s), body=body, body_name=body_name)
     probe.color_by = cfg["recording"]["color_by"]
-    probe.label = label or ""
+    probe.label = label or ""  # None when the run prints no progress
     probe.recording_paths = (tmp, final)
     probe.attach_body_mesh(sim, color=color)
     every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
@@ -92,7 +93,7 @@ def write_run_snapshot(path, probe, title=""):
                 "position": np.array(view.position), "rotation": np.array(view.rotation)}
     write_snapshot(path, sim.positions, sim.radii, probe.reference_positions, velocities=sim.velocities,
                    body=body, color_by=probe.color_by,
-                   title=title or ", ".join(filter(None, (getattr(probe, "label", ""), f"t = {sim.time:.3f} s"))))
+                   title=title or ", ".join(filter(None, (probe.label, f"t = {sim.time:.3f} s"))))
 
 
 def finish_run(out_dir, probe, columns, summary, title=""):
