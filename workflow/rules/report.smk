@@ -162,3 +162,59 @@ rule summarize:
         ENV
     script:
         "../scripts/summarize.py"
+
+
+# --- the paper's DEM-snow figure kinds: one representative plate and tire run's last frame -----
+
+
+rule dem_snapshots:
+    """The run pictures (snapshot.png: side section and top view of the last frame) of the
+    representative plate and tire runs, as study figures."""
+    input:
+        plate=f"{REPRESENTATIVE_PLATE}/snapshot.png",
+        tire=f"{REPRESENTATIVE_TIRE}/snapshot.png",
+    output:
+        plate=report(
+            f"{RDIR}/figures/dem_plate_snapshot.png",
+            caption="../report/dem_plate_snapshot.rst",
+            category="DEM snow",
+        ),
+        tire=report(
+            f"{RDIR}/figures/dem_tire_snapshot.png",
+            caption="../report/dem_tire_snapshot.rst",
+            category="DEM snow",
+        ),
+    log:
+        f"{LOGS}/dem_snapshots.log",
+    localrule: True
+    conda:
+        ENV
+    shell:
+        "(cp {input.plate} {output.plate} && cp {input.tire} {output.tire}) 2> {log}"
+
+
+rule dem_tire_sequence:
+    """The representative tire run at its first, middle and last recorded frame (from its
+    recording: the recorded grains and colours)."""
+    input:
+        recording=f"{REPRESENTATIVE_TIRE}/recording.rrd",
+    output:
+        figure=report(
+            f"{RDIR}/figures/dem_tire_sequence.png",
+            caption="../report/dem_tire_sequence.rst",
+            category="DEM snow",
+        ),
+    log:
+        f"{LOGS}/dem_tire_sequence.log",
+    benchmark:
+        f"{BENCH}/dem_tire_sequence.tsv"
+    threads: 1
+    resources:
+        mem_mb=RES["analysis_mem_mb"],
+    params:
+        dpi=config["figures"]["dpi"],
+        title=f"tire run {REPRESENTATIVE_TIRE.rsplit('/', 1)[-1]}",
+    conda:
+        ENV
+    script:
+        "../scripts/plot_dem_sequence.py"
