@@ -61,6 +61,11 @@ plate_test:                       # Bekker flat-plate test (paper §2.3.1)
   equilibrium_hold_s: 0.05        # for this long => equilibrium
   seed: 0
   control_deep_bed: true          # one extra run (largest load, smallest radius) on a bed twice as deep
+  unload:                         # after the plate is at rest: lower the load, measure the rebound (tiresnow/rigs/unload.py)
+    enabled: true                 # gives Wong's unloading modulus k_u for the rear-arc model
+    to_load_fraction: 0.5         # the load is lowered to this fraction of the dead load ...
+    ramp_s: 0.05                  # ... over this
+    max_time_s: 0.3               # rest criteria as for loading, at most this long after the ramp began
 
 tire_test:                        # tire driven over the snow bed (paper §2.3.2)
   size_code: "205/55R16"
@@ -79,6 +84,22 @@ tire_test:                        # tire driven over the snow bed (paper §2.3.2
   travel_m: 0.45                  # distance driven (steady window detected inside it)
   steady_window_s: 0.1
   seed: 100
+
+shear_test:                       # direct-shear box on the same snow: Janosi-Hanamoto c, phi, K (tiresnow/rigs/shear.py)
+  enabled: true                   # run the shear stage and the traction predictions (Wong-Reece, brush)
+  normal_stresses_Pa: [25000, 50000, 100000, 150000]   # spans the tire's and the plates' mean contact pressures
+  box_length_m: 0.2               # shear direction; >= 10 grain diameters (ASTM D3080)
+  box_width_m: 0.2                # >= 10 grain diameters
+  box_height_m: 0.1               # >= 6 grain diameters; the shear plane at half the bed's height
+  shear_gap_m: 0.007              # between the lower and upper halves: one grain radius (<= 1.5)
+  lid_thickness_m: 0.02
+  lid_mass_kg: 5.0
+  damping_N_s_m: 3000.0           # damper on the lid's vertical DOF (force -c v; zero at rest)
+  load_ramp_s: 0.1                # normal load ramped on over this
+  settle_s: 0.1                   # then held before shearing
+  shear_speed_m_s: 0.05           # quasi-static: inertial number ~5e-4 at 25 kPa
+  shear_displacement_m: 0.05      # travel (<= 0.25 box_length_m)
+  seed: 200
 
 dem:
   dt_fraction: 0.12               # of the Rayleigh step of the smallest grain (0.2 let the bonded bed boil, measured)

@@ -348,6 +348,34 @@ properties:
         description: "Run one extra plate test (largest load, smallest radius) on a bed twice as deep, to show the floor's share."
         type: boolean
         default: true
+      unload:
+        description: "Unload step at the end of each plate run at rest: the load is lowered and the rebound measured, giving Wong's unloading modulus k_u [Pa/m]."
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          enabled:
+            description: "Run the unload step."
+            type: boolean
+            default: true
+          to_load_fraction:
+            description: "The load is lowered to this fraction of the dead load [-]."
+            type: number
+            minimum: 0.1
+            maximum: 0.9
+            default: 0.5
+          ramp_s:
+            description: "Duration of the load decrease [s]."
+            type: number
+            exclusiveMinimum: 0.0
+            maximum: 10.0
+            default: 0.05
+          max_time_s:
+            description: "At most this long after the decrease began, the plate is measured at rest or flagged not at rest [s]."
+            type: number
+            exclusiveMinimum: 0.0
+            maximum: 100.0
+            default: 0.3
 
   tire_test:
     description: "Tire driven over the snow bed at a dead vertical load and a fixed slip (paper 2.3.2)."
@@ -450,6 +478,96 @@ properties:
         minimum: 0
         maximum: 2147483647
         default: 100
+
+  shear_test:
+    description: "Direct-shear (shear box) test on the study's snow: Janosi-Hanamoto c, phi, K for the Wong-Reece and brush traction predictions."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled:
+        description: "Run the shear-box stage and the traction predictions it feeds (Wong-Reece, brush)."
+        type: boolean
+        default: true
+      normal_stresses_Pa:
+        description: "Nominal normal stresses of the shear runs [Pa] (load / box area); at least two to separate c from phi."
+        type: array
+        items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+7}
+        minItems: 2
+        uniqueItems: true
+        default: [25000, 50000, 100000, 150000]
+      box_length_m:
+        description: "Shear-box length along the shear [m]; fidelity floor 10 grain diameters."
+        type: number
+        minimum: 0.01
+        maximum: 5.0
+        default: 0.2
+      box_width_m:
+        description: "Shear-box width [m]; fidelity floor 10 grain diameters."
+        type: number
+        minimum: 0.01
+        maximum: 5.0
+        default: 0.2
+      box_height_m:
+        description: "Shear-box (bed) height [m]; fidelity floor 6 grain diameters; the shear plane at half the bed's surface height."
+        type: number
+        minimum: 0.01
+        maximum: 5.0
+        default: 0.1
+      shear_gap_m:
+        description: "Gap between the lower and upper box halves [m]; at most 1.5 grain radii (no grain leaks through)."
+        type: number
+        minimum: 0.0
+        maximum: 0.1
+        default: 0.007
+      lid_thickness_m:
+        description: "Thickness of the loading lid [m]."
+        type: number
+        minimum: 0.001
+        maximum: 0.5
+        default: 0.02
+      lid_mass_kg:
+        description: "Mass of the loading lid [kg]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1000.0
+        default: 5.0
+      damping_N_s_m:
+        description: "Damper on the lid's vertical DOF, force -c v [N s/m] (zero at rest)."
+        type: number
+        minimum: 0.0
+        maximum: 1000000.0
+        default: 3000.0
+      load_ramp_s:
+        description: "Normal load ramp time [s]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 10.0
+        default: 0.1
+      settle_s:
+        description: "Hold under the normal load before shearing [s]."
+        type: number
+        minimum: 0.0
+        maximum: 10.0
+        default: 0.1
+      shear_speed_m_s:
+        description: "Speed of the upper box [m/s] (quasi-static: keep the inertial number below ~1e-3)."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 10.0
+        default: 0.05
+      shear_displacement_m:
+        description: "Travel of the upper box [m]; at most a quarter of box_length_m."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 5.0
+        default: 0.05
+      seed:
+        description: "Packing seed of the shear-box bed [-]."
+        type: integer
+        minimum: 0
+        maximum: 2147483647
+        default: 200
 
   dem:
     description: "DEM numerics."

@@ -247,6 +247,13 @@ def check_fidelity(cfg: Mapping) -> None:
     except ValueError as err:
         head = str(err).split(":", 1)[0]
         raise ConfigError(str(err), head if head.endswith("_J_m3") else "snow.particle_radius_m") from None
+    if cfg.get("shear_test", {}).get("enabled"):  # the shear box's own floors (tiresnow/rigs/shear.py)
+        from tiresnow.rigs.shear import check_shear_fidelity
+
+        try:
+            check_shear_fidelity(cfg)
+        except ValueError as err:
+            raise ConfigError(str(err), str(err).split(" ", 1)[0]) from None
 
 
 def config_hash(cfg: Mapping) -> str:

@@ -18,6 +18,8 @@ of the load (means, because the disk rattles on individual grains); the sinkage 
 depth over that hold. A run
 that reaches ``max_time_s`` first reports ``equilibrium: false`` (and its last depth), never a
 result passed off as equilibrium.
+Then, if ``plate_test.unload.enabled``, the unload step of :mod:`~tiresnow.rigs.unload`
+(load lowered, rest state again, Wong's unloading modulus ``unloading_modulus_Pa_m``).
 The summary's ``overlap_ratio_p90`` / ``overlap_ratio_max`` are delta/R* of the grain contacts
 below the disk (within its radius) at the end (:func:`~tiresnow.rigs.measure.overlap_ratios`).
 """
@@ -34,6 +36,7 @@ import tiresnow.dem as dem
 
 from .measure import overlap_summary
 from .probe import attach_probe, finish_run
+from .unload import applied_load, unload_plate
 from .snow import (PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, attach_sintering, materials, plate_symmetric,
                    simulation_options)
 
@@ -114,7 +117,7 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
 
     quantities = {"depth_m": depth, "contact_force_N": force,
                   "velocity_m_s": lambda s: s.body(plate).velocity[2],
-                  "load_N": lambda s: load_N * min(1.0, s.time / p["load_ramp_s"])}
+                  "load_N": lambda s: applied_load(s, plate, share)}
     probe, every = attach_probe(sim, cfg, out_dir, quantities, duration_s=p["max_time_s"], body=plate,
                                 body_name="plate", color=(160, 160, 170),
                                 label=f"plate r={radius_m:g} m F={load_N:g} N" if progress else None)
@@ -150,5 +153,9 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
     c = sim.body(plate).position
     under = np.hypot(sim.positions[:, 0] - c[0], sim.positions[:, 1] - c[1]) < radius_m
     summary.update(overlap_summary(sim.positions, sim.radii, under))
+    # the unload step (Wong's unloading modulus, tiresnow/rigs/unload.py), after the loaded state is measured
+    summary.update(unload_plate(sim, cfg, plate, share, load_N, radius_m, probe, every, hold, sinkage,
+                                summary["contact_force_N"], equilibrium))
+    summary.update({"sim_time_s": float(sim.time), "wall_time_s": float(time.perf_counter() - wall0)})
     finish_run(out_dir, probe, cols, summary)
     return summary
