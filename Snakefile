@@ -6,7 +6,8 @@
 #
 # Stages (workflow/rules/): common (config validation, wildcards, paths), dem (numba warm-up, snow
 # beds), calibration (plate runs, Bekker fit), tire (tire runs, steady-state table), analysis
-# (models, response surface, traction-control export), report (figures, summary.md).
+# (models, response surface, traction-control export), shear (shear box, traction against slip, rear
+# arc), report (figures, summary.md).
 # The library (tiresnow/) does the work; workflow/scripts/ are thin adapters.
 
 from snakemake.utils import min_version
@@ -22,6 +23,7 @@ include: "workflow/rules/dem.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/tire.smk"
 include: "workflow/rules/analysis.smk"
+include: "workflow/rules/shear.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -32,3 +34,4 @@ rule all:
     default_target: True
     input:
         study_targets(),
+        shear_targets(),

@@ -1,5 +1,6 @@
 # A tiny study that CI runs end to end in a few minutes (.ci/smoke):
-# 2 plate radii x 2 loads (+ the deep-bed control), 2 loads x 2 slips x 2 repeats of the tire.
+# 2 plate radii x 2 loads (+ the deep-bed control), 2 loads x 2 slips x 2 repeats of the tire,
+# 2 shear-box runs.
 # Large grains, small beds, short travel - but still above the rigs' fidelity floors.
 # Its numbers test the plumbing, not the snow. Keys not set here come from config/config.yaml.
 run: smoke
@@ -17,6 +18,7 @@ plate_test:
   max_time_s: 1.5                 # the small bonded bed rings longer; relaxed tolerances below: the
   equilibrium_speed_m_s: 0.005    # smoke tests the plumbing, and every fit needs >= 2 radii at rest
   equilibrium_force_tolerance: 0.05
+  unload: {max_time_s: 0.15}      # the unload step (k_u): short, the smoke tests its plumbing
 
 tire_test:
   loads_N: [3000, 5000]           # the paper's extremes, so summary.md can put its medians beside ours
@@ -28,6 +30,16 @@ tire_test:
   travel_m: 0.45                  # fits the 1.0 m bed (the rig starts the tire 0.6 R in and needs R at the end);
                                   # 0.15 s of driving, so a steady window can be found
   steady_window_s: 0.05           # the default 0.1 s window needs a longer drive
+
+shear_test:                       # the smallest box the fidelity floors allow (10 x 10 x 6 grain diameters)
+  normal_stresses_Pa: [25000, 100000]
+  box_length_m: 0.14
+  box_width_m: 0.14
+  box_height_m: 0.084
+  load_ramp_s: 0.05
+  settle_s: 0.05
+  shear_speed_m_s: 0.1
+  shear_displacement_m: 0.02
 
 recording:
   frame_interval_s: 0.02

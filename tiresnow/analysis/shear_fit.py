@@ -46,6 +46,8 @@ class ShearFit:
     n_eff: float
     r2: float
     rms_residual_Pa: float
+    covariance: list  # 3 x 3, (c [Pa], phi [rad], K [m]), AR(1)-scaled
+    at_bound: tuple = ()  # parameters that ended on a bound (K at 10x the longest travel: no saturation seen)
 
     @property
     def friction_angle_deg(self) -> float:
@@ -112,8 +114,11 @@ def fit_janosi_hanamoto(curves, confidence=0.95) -> ShearFit:
         return janosi_hanamoto_stress(x[0], x[1], c, phi, k) / x[1]
 
     x = np.vstack([j, s])
-    p, cov = scaled_curve_fit(model, x, t / s, [c0, phi0, k0],
-                              lower=[-np.inf, 0.0, 1e-9], upper=[np.inf, 0.5 * math.pi - 1e-6, np.inf])
+    k_max = 10.0 * float(j.max())  # beyond this the curve is a straight line: K is not identified
+    p, cov = scaled_curve_fit(model, x, t / s, [c0, phi0, min(k0, 0.5 * k_max)],
+                              lower=[-np.inf, 0.0, 1e-9], upper=[np.inf, 0.5 * math.pi - 1e-6, k_max])
+    at_bound = [name for name, val, hi in (("friction_angle_rad", p[1], 0.5 * math.pi - 1e-6),
+                                           ("shear_modulus_m", p[2], k_max)) if val >= hi * (1 - 1e-6)]
     resid = t / s - model(x, *p)
     splits = np.cumsum(lens)[:-1]
     rho = min(max(_lag1(np.split(resid, splits)), 0.0), 0.999)
@@ -122,13 +127,16 @@ def fit_janosi_hanamoto(curves, confidence=0.95) -> ShearFit:
     cov = cov * n / n_eff
     se = np.sqrt(np.diag(cov))
     lo, hi, _ = t_intervals(p, se, max(int(n_eff) - 3, 1), confidence)
+    lo[1], hi[1] = max(lo[1], 0.0), min(hi[1], 0.5 * math.pi)  # an interval reaching past a domain end
+    lo[2] = max(lo[2], 0.0)                                    # stops there (phi in [0, 90 deg], K > 0)
     r2, _ = r_squared(t, resid * s, 3)
     names = ("cohesion_Pa", "friction_angle_rad", "shear_modulus_m")
     return ShearFit(float(p[0]), float(p[1]), float(p[2]),
                     stderr=dict(zip(names, map(float, se))),
                     ci={k: [float(a), float(b)] for k, a, b in zip(names, lo, hi)},
                     confidence=float(confidence), n_points=int(n), n_curves=len(lens), rho=float(rho),
-                    n_eff=float(n_eff), r2=float(r2), rms_residual_Pa=float(np.sqrt(np.mean((resid * s) ** 2))))
+                    n_eff=float(n_eff), r2=float(r2), rms_residual_Pa=float(np.sqrt(np.mean((resid * s) ** 2))),
+                    covariance=cov.tolist(), at_bound=tuple(at_bound))
 
 
 def mohr_coulomb_line(normal_stress, shear_stress, confidence=0.95) -> dict:

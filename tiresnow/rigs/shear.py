@@ -24,7 +24,8 @@ After ``load_ramp_s + settle_s`` the upper walls and the lid are driven at ``she
 Measured every output interval (forces on the whole box):
 
 * shear displacement u = x travel of the upper box [m];
-* shear force T = −(x contact force on the upper walls and the lid) [N] (what the drive supplies),
+* shear force T = −(x contact force on the upper walls and the lid) [N] (what the drive supplies;
+  also each part: the upper back wall, front wall and lid),
   and the reaction on the lower box (lower walls + floor), which equals T when the shear is
   quasi-static (a momentum check, ``tests/rigs/test_shear.py``);
 * normal force N = lid contact force + the weight of the grains above the shear plane [N];
@@ -192,6 +193,9 @@ def run_shear_test(cfg, bed, normal_stress_Pa, out_dir, progress=True):
     quantities = {
         "shear_displacement_m": travel,
         "shear_force_N": shear_force,
+        "shear_force_back_wall_N": lambda sm: -sm.body(ids["upper"][0]).contact_force[0],
+        "shear_force_front_wall_N": lambda sm: -sm.body(ids["upper"][1]).contact_force[0],
+        "shear_force_lid_N": lambda sm: -sm.body(lid).contact_force[0],
         "reaction_force_N": reaction,
         "normal_force_N": normal_force,
         "area_m2": area,

@@ -138,6 +138,7 @@ rule summarize:
         errors_theory=f"{RDIR}/analysis/model_errors_vs_theoretical.csv",
         models=f"{RDIR}/analysis/models.json",
         surface=f"{RDIR}/analysis/response_surface.json",
+        **SUMMARY_EXTRA,  # shear.smk: the traction / rear-arc section
     output:
         summary=report(
             f"{RDIR}/summary.md",

@@ -25,6 +25,10 @@ def main(snakemake):
             runs=runs, cells=pd.read_csv(i.cells), models=models,
             surfaces=study.fit_surfaces(runs, confidence=p.confidence),
         )
+        if "traction_section" in i.keys():  # shear stage (workflow/rules/shear.smk)
+            head, sep, tail = text.partition("## Files")
+            extra = open(i.traction_section).read().rstrip() + "\n\n"
+            text = head + extra + sep + tail if sep else text + "\n" + extra
         write_text(snakemake.output.summary, text)
 
 
