@@ -1,7 +1,8 @@
 """The shear-box rig: fidelity floors refused naming the key; on a frictional, cohesionless bed
 the rig obeys Coulomb's closed form (the peak shear stress at a second normal stress is σ tan φ of
 the friction angle measured at the first, no intercept), the upper and lower box carry equal and
-opposite shear forces (momentum balance), and the lid carries the applied load (vertical balance)."""
+opposite shear forces (momentum balance), and the shear plane carries the lid's load (dead load
+plus the damper's resistance to the lid's motion) plus the grains above it (vertical balance)."""
 
 import math
 
@@ -23,8 +24,8 @@ def cohesionless_config(**shear):
         "shear_test": {**BOX, **shear}, "recording": {"enabled": False}})
 
 
-@pytest.mark.parametrize("key, value, floor", [("box_length_m", 0.12, "10 grain diameters"),
-                                               ("box_width_m", 0.1, "10 grain diameters"),
+@pytest.mark.parametrize("key, value, floor", [("box_length_m", 0.12, "fidelity floor is 10"),
+                                               ("box_width_m", 0.1, "fidelity floor is 10"),
                                                ("box_height_m", 0.07, "fidelity floor is 6"),
                                                ("shear_displacement_m", 0.05, "0.25 of shear_test.box_length_m"),
                                                ("shear_gap_m", 0.011, "1.5 grain radii")])
@@ -69,9 +70,12 @@ def test_momentum_and_vertical_balance(runs):
         assert summ["force_balance"] < 0.05
         sh = ts[(ts["time_s"] >= summ["shear_start_s"]) & (ts["shear_displacement_m"] > 0)]
         load = sigma * s["box_length_m"] * s["box_width_m"]
-        above = sh["normal_force_N"].to_numpy() - load  # the lid's load + the grains above the plane
+        # the lid carries the dead load plus its damper's resistance c v (v: the lid's rise); the plane
+        # carries that plus the grains above it
+        v = np.gradient(sh["dilation_m"].to_numpy(), sh["time_s"].to_numpy())
+        lid = load + s["damping_N_s_m"] * v  # N_c = F + c v: the damper resists the lid's motion
         weight = 9.81 * 600.0 * bed.packing_fraction() * s["box_length_m"] * s["box_width_m"] * 0.5 * bed.surface_height
-        assert np.mean(above) == pytest.approx(weight, abs=0.03 * load)
+        assert np.mean(sh["normal_force_N"].to_numpy() - lid) == pytest.approx(weight, abs=0.03 * load)
         # corrected area: sigma * A(u) is the normal force
         assert np.allclose(sh["normal_stress_Pa"] * sh["area_m2"], sh["normal_force_N"], rtol=1e-9)
         assert np.allclose(sh["area_m2"], s["box_width_m"] * (s["box_length_m"] - sh["shear_displacement_m"]), rtol=1e-9)

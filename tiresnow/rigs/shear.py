@@ -28,7 +28,9 @@ Measured every output interval (forces on the whole box):
   also each part: the upper back wall, front wall and lid),
   and the reaction on the lower box (lower walls + floor), which equals T when the shear is
   quasi-static (a momentum check, ``tests/rigs/test_shear.py``);
-* normal force N = lid contact force + the weight of the grains above the shear plane [N];
+* normal force N = lid contact force + the weight of the grains above the shear plane [N] (the
+  lid's contact force is the dead load plus its damper's resistance c v_z, so N is measured, not
+  assumed: a dilating sample at 0.0077 m/s gets 23 N more than the dead load, 2 % at 25 kPa);
 * shear-plane area A(u) = W (L − u) (the corrected area), τ = T / A, σ = N / A [Pa];
 * dilation: lid rise since the shear began [m].
 
