@@ -22,8 +22,8 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/dem.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/tire.smk"
-include: "workflow/rules/analysis.smk"
 include: "workflow/rules/shear.smk"
+include: "workflow/rules/analysis.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -63,6 +63,7 @@ rule export_model_card:
         table=f"{RDIR}/tire/steady_state.csv",
         cells=f"{RDIR}/tire/steady_cells.csv",
         bekker=f"{RDIR}/calibration/bekker.json",
+        **EXPORT_EXTRA,  # shear.smk: shear fit, saturation slips, rear-arc choice, k_u
     output:
         card=f"{RDIR}/export/model_card.json",
         lookup=report(

@@ -39,8 +39,12 @@ def shear_targets():
             *[f"{RDIR}/figures/{name}.png" for name in SHEAR_FIGURES]]
 
 
-# summarize (report.smk) appends this section to summary.md when the stage is on
+# summarize (report.smk) appends this section to summary.md when the stage is on; the model card
+# (analysis.smk) carries the shear fit, the rear-arc choice and k_u
 SUMMARY_EXTRA = {"traction_section": f"{RDIR}/analysis/traction_summary.md"} if SHEAR_ON else {}
+EXPORT_EXTRA = ({"shear": f"{RDIR}/calibration/shear.json", "saturation": f"{RDIR}/analysis/traction_saturation.csv",
+                 **({"rear_arc": f"{RDIR}/analysis/rear_arc.json", "unloading": f"{RDIR}/calibration/unloading.json"}
+                    if UNLOAD_ON else {})} if SHEAR_ON else {})
 
 
 rule pack_shear_bed:
