@@ -3,8 +3,10 @@ with unit-suffixed columns such as ``load_N``, ``slip``, ``sinkage_m``). Numeric
 statsmodels; the models come from :mod:`tiresnow.terramechanics`.
 
 The study layer on top: :mod:`.study` (rig summaries -> tables, Bekker calibration with floor checks,
-cell statistics, model comparison, response surfaces, traction-control export, summary.md) and
-:mod:`.figures` (the paper's figure kinds; imported on demand, it loads matplotlib)."""
+cell statistics, model comparison, response surfaces, traction-control export, summary.md),
+:mod:`.shear_fit` (Janosi–Hanamoto), :mod:`.unloading_fit` (Wong's k_u), :mod:`.traction` (traction
+against slip, controller curves, the rear arc) and :mod:`.figures` / :mod:`.traction_figures` (the
+paper's figure kinds; imported on demand, they load matplotlib)."""
 
 from . import study
 from .bekker_fit import BekkerFit, fit_bekker, fit_bekker_table

@@ -293,9 +293,13 @@ def rear_arc_comparison(cells: pd.DataFrame, soil, ku_fit: Mapping, *, radius, w
         lam = float(np.clip(c.rebound_ratio, 0.0, 1.0))
         ku = float(unloading_modulus_at(ku_fit, h0))
         vals = {"classical": tm.classical_forces(h0, radius, width, soil),
-                "improved": tm.improved_forces(h0, lam, radius, width, soil),
-                "unloading": unloading_forces(h0, radius, width, soil, ku)}
-        lam_u = rebound_height(h0, width, soil, ku) / h0
+                "improved": tm.improved_forces(h0, lam, radius, width, soil)}
+        if ku > 0:
+            vals["unloading"] = unloading_forces(h0, radius, width, soil, ku)
+            lam_u = rebound_height(h0, width, soil, ku) / h0
+        else:  # a linear k_u(z_u) fitted elsewhere may reach <= 0 outside its runs' depths: no prediction
+            vals["unloading"] = tm.WheelForces(float("nan"), float("nan"))
+            lam_u = float("nan")
         for m, f in vals.items():
             rows.append({"model": m, "load_N": c.load_N, "slip": c.slip, "sinkage_m": h0,
                          "motion_resistance_N": f.motion_resistance, "vertical_force_N": f.vertical_force,
@@ -371,7 +375,7 @@ def _md(df: pd.DataFrame) -> str:
     cols = list(df.columns)
     out = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for r in df.itertuples(index=False):
-        out.append("| " + " | ".join(_f(v) if isinstance(v, float) else str(v) for v in r) + " |")
+        out.append("| " + " | ".join(_f(v, ".4g") if isinstance(v, float) else str(v) for v in r) + " |")
     return "\n".join(out)
 
 
