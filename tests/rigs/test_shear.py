@@ -68,6 +68,8 @@ def test_momentum_and_vertical_balance(runs):
     s = cfg["shear_test"]
     for sigma, (summ, ts) in res.items():
         assert summ["force_balance"] < 0.05
+        step = s["shear_speed_m_s"] * cfg["dem"]["output_interval_s"]  # one sample of travel
+        assert ts["shear_displacement_m"].max() == pytest.approx(s["shear_displacement_m"], abs=step)
         sh = ts[(ts["time_s"] >= summ["shear_start_s"]) & (ts["shear_displacement_m"] > 0)]
         load = sigma * s["box_length_m"] * s["box_width_m"]
         # the lid carries the dead load plus its damper's resistance c v (v: the lid's rise); the plane

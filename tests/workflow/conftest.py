@@ -32,7 +32,35 @@ def plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000, 4000, 5000)
             "radius_m": r, "load_N": float(f), "sinkage_m": z, "pressure_Pa": f / (math.pi * r * r),
             "equilibrium": True, "bed_depth_m": 2 * depth if is_deep else depth, "deep_bed": is_deep,
             "n_particles": 20000, "dt_s": 2e-6, "sim_time_s": 0.6, "wall_time_s": 30.0, "bonds_broken": 12,
+            # the unload step (tiresnow/rigs/unload.py): Wong's k_u = k0 + A_u z_u
+            "unload_equilibrium": True, "unload_sinkage_m": 0.7 * z, "unload_rebound_m": 0.3 * z,
+            "unloading_modulus_Pa_m": (5e6 + 1e9 * z) * (1 + noise * rng.standard_normal()),
         })
+    return out
+
+
+SHEAR = {"c": 5e3, "phi": math.radians(30.0), "k": 0.008}
+
+
+def shear_runs(sigmas=(25e3, 50e3, 100e3), *, seed=0, noise=0.02, n=120, box=0.2, travel=0.05):
+    """(summary, timeseries) of synthetic shear-box runs following Janosi-Hanamoto plus noise."""
+    from tiresnow.rigs.shear import shear_curve_summary
+
+    rng = np.random.default_rng(seed)
+    out = []
+    for sig in sigmas:
+        t = np.linspace(0.0, 1.2, n)
+        u = np.clip(t - 0.2, 0.0, None) * travel
+        area = box * (box - u)
+        sigma = sig * box * box / area
+        tau = (SHEAR["c"] + sigma * math.tan(SHEAR["phi"])) * (1 - np.exp(-u / SHEAR["k"]))
+        tau = tau * (1 + noise * rng.standard_normal(n))
+        cols = {"time_s": t, "shear_displacement_m": u, "shear_force_N": tau * area, "reaction_force_N": tau * area,
+                "normal_force_N": sigma * area, "area_m2": area, "shear_stress_Pa": tau, "normal_stress_Pa": sigma,
+                "dilation_m": 1e-3 * u / travel}
+        summary = {"normal_stress_nominal_Pa": sig, **shear_curve_summary(cols, 0.2, travel),
+                   "bonds_broken": 10, "bonds_total": 4000, "n_particles": 1400, "wall_time_s": 40.0}
+        out.append((summary, pd.DataFrame(cols)))
     return out
 
 

@@ -4,6 +4,7 @@ before any job with one line, and the analysis half end to end on synthetic rig 
 from __future__ import annotations
 
 import json
+import math
 import re
 import shutil
 import subprocess
@@ -13,11 +14,11 @@ import pandas as pd
 import pytest
 import yaml
 
-from conftest import plate_summaries, plate_timeseries, tire_summaries, tire_timeseries, write_run
+from conftest import plate_summaries, plate_timeseries, shear_runs, tire_summaries, tire_timeseries, write_run
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEFILE = ROOT / "Snakefile"
-DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_run"}
+DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_run", "pack_shear_bed", "shear_run"}
 
 
 def snakemake(*args, cwd=ROOT, check=True):
@@ -102,6 +103,10 @@ def synthetic_study(tmp_path_factory):
     for s in tire_summaries(loads=(3000, 4000, 5000), slips=(0.05, 0.1, 0.15), repeats=2,
                             unsteady={(4000.0, 0.1, 1)}):
         write_run(r / "tire" / f"load{token(s['load_N'])}N_slip{token(s['slip'])}_rep{s['repeat']}", s, tire_timeseries(s))
+    (beds / "shear.npz").write_bytes(b"synthetic")
+    (beds / "shear.json").write_text(json.dumps({"rig": "shear", "bulk_density_kg_m3": 320.0}))
+    for s, ts in shear_runs(sigmas=(25e3, 50e3, 100e3, 150e3)):
+        write_run(r / "shear" / f"sigma{token(s['normal_stress_nominal_Pa'])}Pa", s, ts)
     dry = snakemake("-n", "--cores", "2", "--configfile", "synthetic.yaml", cwd=work)
     counts = job_counts(dry.stdout + dry.stderr)
     snakemake("--cores", "2", "--configfile", "synthetic.yaml", cwd=work)
@@ -136,6 +141,18 @@ def test_synthetic_study_outputs_are_consistent(synthetic_study):
     assert "23.4 mm" in summary and "17 of 18 reached steady state" in summary
     for name in ("plate_sinkage", "pressure_sinkage", "sinkage_time", "sinkage_boxplot", "forces_vs_slip",
                  "friction_vs_slip", "response_surface"):
+        assert (r / "figures" / f"{name}.png").stat().st_size > 5000
+    shear = json.loads((r / "calibration" / "shear.json").read_text())["janosi_hanamoto"]  # the shear stage
+    for k, true in (("cohesion_Pa", 5e3), ("friction_angle_rad", math.radians(30.0)), ("shear_modulus_m", 0.008)):
+        assert shear["ci"][k][0] <= true <= shear["ci"][k][1], (k, shear[k], shear["ci"][k])
+    curves = pd.read_csv(r / "analysis" / "traction_curves.csv")
+    assert set(curves["source"]) == {"dem", "wong_reece", "wong_reece_snow", "brush"}
+    assert (curves.loc[curves["source"] == "dem", "extrapolated"] == False).all()  # noqa: E712
+    assert json.loads((r / "analysis" / "rear_arc.json").read_text())["supported_model"] in ("classical", "improved",
+                                                                                             "unloading")
+    assert "rear_arc" in card and "shear" in card
+    assert "## Shear box and traction against slip" in summary
+    for name in ("shear_curves", "traction_vs_slip", "tire_forces_vs_slip", "kinematics", "rear_arc", "unloading_modulus"):
         assert (r / "figures" / f"{name}.png").stat().st_size > 5000
     for rule in ("fit_bekker", "summarize", "plot_plate"):
         assert (r / "benchmarks" / f"{rule}.tsv").is_file() and (r / "logs" / f"{rule}.log").is_file()

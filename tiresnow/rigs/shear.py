@@ -205,7 +205,7 @@ def run_shear_test(cfg, bed, normal_stress_Pa, out_dir, progress=True):
         "normal_stress_Pa": lambda sm: normal_force(sm) / area(sm),
         "dilation_m": lambda sm: sm.body(lid).position[2] - state["z_lid0"],
     }
-    duration = t0 + RAMP_S + s["shear_displacement_m"] / s["shear_speed_m_s"]
+    duration = t0 + 0.5 * RAMP_S + s["shear_displacement_m"] / s["shear_speed_m_s"]  # travel exactly this
     probe, _ = attach_probe(sim, cfg, out_dir, quantities, duration_s=duration, body=lid, body_name="lid",
                             color=(160, 160, 170),
                             label=f"shear box sigma={normal_stress_Pa:g} Pa" if progress else None)
