@@ -57,3 +57,21 @@ def test_too_small_a_plate_is_refused_naming_the_floor(cfg, bed, tmp_path):
     with pytest.raises(ValueError, match="load_N must be > 0"):
         run_plate_test(cfg, bed, 0.1, -1.0, tmp_path)
     assert not any(tmp_path.iterdir())
+
+
+def test_unload_step_rebounds_inside_the_loading_curve(runs, cfg):
+    """The unload step (tiresnow/rigs/unload.py): the plate comes to rest again at the lowered load,
+    the snow springs back, but not past the loading curve (a dissipative bed: the 1000 N plate
+    unloaded to 500 N stays deeper than the 500 N plate loaded on the same bed), and k_u is the
+    secant of the two rest states."""
+    frac = cfg["plate_test"]["unload"]["to_load_fraction"]
+    for (radius, load), (s, d) in runs.items():
+        assert s["unload_equilibrium"], (radius, load)
+        assert s["unload_contact_force_N"] == pytest.approx(frac * load, rel=0.05)
+        assert 0 < s["unload_rebound_m"] < s["sinkage_m"]
+        area = math.pi * radius**2
+        secant = (s["contact_force_N"] - s["unload_contact_force_N"]) / area / s["unload_rebound_m"]
+        assert s["unloading_modulus_Pa_m"] == pytest.approx(secant, rel=1e-9)
+        ts = pd.read_csv(d / "timeseries.csv")
+        assert ts["load_N"].iloc[-1] == pytest.approx(frac * load)  # the applied-load column follows the unload
+    assert runs[(0.07, 1000.0)][0]["unload_sinkage_m"] > runs[(0.07, 500.0)][0]["sinkage_m"]
