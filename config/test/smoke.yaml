@@ -1,6 +1,6 @@
 # A tiny study that CI runs end to end in a few minutes (.ci/smoke):
 # 2 plate radii x 2 loads on the protocol bed and on the tire-depth bed (+ the deep-bed control),
-# 2 loads x 2 slips x 2 repeats of the tire (+ its deep-bed control).
+# 2 loads x 2 slips x 2 repeats of the tire (+ its deep-bed control), 2 shear-box runs.
 # Large grains, small beds, short travel - but still above the rigs' fidelity floors.
 # Its numbers test the plumbing, not the snow. Keys not set here come from config/config.yaml.
 run: smoke
@@ -20,6 +20,7 @@ plate_test:
   equilibrium_force_tolerance: 0.05
   bed_repeats: 1                  # one protocol bed (the default's 3 bootstrap over beds; CI keeps it small)
   tire_depth_series: true         # + 4 runs on a bed of the tire bed's depth (the like-for-like Bekker law)
+  unload: {max_time_s: 0.15}      # the unload step (k_u): short, the smoke tests its plumbing
 
 tire_test:
   loads_N: [3000, 5000]           # the paper's extremes, so summary.md can put its medians beside ours
@@ -35,6 +36,16 @@ tire_test:
   steady_drift_fraction: 0.1      # the old bound, max(10 % of the mean, half a grain) = 3.5 mm: this short,
   steady_drift_grain_fraction: 0.5   # shallow bed still creeps (measured at 5 kN: 1.2-1.3 mm over the last
                                   # 0.05 s, so no window met the default 0.7 mm); the smoke tests the plumbing
+
+shear_test:                       # the smallest box the fidelity floors allow (10 x 10 x 6 grain diameters)
+  normal_stresses_Pa: [25000, 100000]
+  box_length_m: 0.14
+  box_width_m: 0.14
+  box_height_m: 0.084
+  load_ramp_s: 0.05
+  settle_s: 0.05
+  shear_speed_m_s: 0.1
+  shear_displacement_m: 0.02
 
 recording:
   frame_interval_s: 0.02

@@ -75,6 +75,7 @@ rule export_model_card:
         predictions=f"{RDIR}/analysis/model_predictions.csv",
         errors_dem=f"{RDIR}/analysis/model_errors_vs_dem.csv",
         rigid_mode=f"{RDIR}/analysis/rigid_mode.csv",
+        **EXPORT_EXTRA,  # shear.smk: shear fit, saturation slips, rear-arc choice, k_u
     output:
         card=f"{RDIR}/export/model_card.json",
         grid=f"{RDIR}/export/lookup_grid.csv",

@@ -141,6 +141,7 @@ rule summarize:
         bekker_used=BEKKER_USED,
         rigid_mode=f"{RDIR}/analysis/rigid_mode.csv",
         controls=(f"{RDIR}/tire/controls.csv" if config["tire_test"]["control_deep_bed"] else []),
+        **SUMMARY_EXTRA,  # shear.smk: the traction / rear-arc section
     output:
         summary=report(
             f"{RDIR}/summary.md",

@@ -33,6 +33,10 @@ def main(snakemake):
             surfaces=study.surfaces_from_dict(read_json(i.surface)), rigid_mode=pd.read_csv(i.rigid_mode),
             tire_controls=controls,
         )
+        if "traction_section" in i.keys():  # shear stage (workflow/rules/shear.smk)
+            head, sep, tail = text.partition("## Files")
+            extra = open(i.traction_section).read().rstrip() + "\n\n"
+            text = head + extra + sep + tail if sep else text + "\n" + extra
         write_text(snakemake.output.summary, text)
 
 
