@@ -107,3 +107,36 @@ def test_bad_simulation_arguments_are_refused(kwargs, match):
 def test_bad_material_is_refused(kwargs, match):
     with pytest.raises(ValueError, match=match):
         dem.Material(**kwargs)
+
+
+def test_default_domain_lets_a_sphere_roll_and_matches_the_closed_form():
+    """A solid sphere launched at v0 = 1 m/s without spin on a plane (mu = 0.3) slides while
+    friction mu g decelerates it and spins it up (d(w)/dt = 5 mu g / (2 r)); it rolls from
+    t* = 2 v0 / (7 mu g) on at v = 5/7 v0, having slid (v0^2 - v*^2) / (2 mu g) = 83 mm. With the
+    default domain (no box given) it must roll on past 0.1 m; the old default (the particles'
+    extent + 10 radii) stopped it at 0.1 m. Bounded below by the floor: a sphere pushed through
+    it is still stopped."""
+    mu, v0, r, g = 0.3, 1.0, 0.005, 9.81
+    m = dem.Material(young_modulus=1e7, friction=mu, rolling_friction=0.0, restitution=0.5)
+    sim = dem.Simulation([m], rolling_model="none")
+    sim.add_plane((0, 0, 0), (0, 0, 1))
+    sim.add_spheres([[0.0, 0.0, r]], r, velocities=[[v0, 0, 0]])
+    t_star = 2 * v0 / (7 * mu * g)
+    slip_t = []
+
+    def watch(s):
+        slip_t.append((s.time, s.velocities[0, 0] - s.angular_velocities[0, 1] * r))
+
+    sim.add_observer(watch, every=10)
+    sim.run(0.4)
+    lo, hi = sim.domain
+    assert np.isinf(hi).all() and np.isinf(lo[:2]).all() and lo[2] == pytest.approx(-10 * r)
+    x_star = (v0**2 - (5 / 7 * v0) ** 2) / (2 * mu * g)
+    assert sim.positions[0, 0] == pytest.approx(x_star + 5 / 7 * v0 * (0.4 - t_star), rel=0.02)
+    assert sim.velocities[0, 0] == pytest.approx(5 / 7 * v0, rel=0.01)
+    assert sim.angular_velocities[0, 1] * r == pytest.approx(5 / 7 * v0, rel=0.01)  # rolling: v = w r
+    t_roll = next(t for t, s in slip_t if s < 0.01 * v0)
+    assert t_roll == pytest.approx(t_star, rel=0.05)
+    sim.positions[0, 2] = -20 * r  # through the floor: a real escape
+    with pytest.raises(dem.HealthError, match="left the domain"):
+        sim.run_steps(2)

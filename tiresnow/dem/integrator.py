@@ -14,8 +14,8 @@ half step and at the full step) or free: integrated under the summed contact for
 load table (and its weight, if it has gravity). Free rotations use a world-frame diagonal inertia,
 exact for spin about a symmetry axis (the only free rotation the rigs use).
 
-Health: after every step each particle is checked for NaN/inf, speed above ``v_max`` and
-position outside the domain box; the first offence stops the run with a status code
+Health: after every step each particle is checked for NaN/inf, position outside the domain box
+and speed above ``v_max`` (in that order); the first offence stops the run with a status code
 (``STATUS_*``) and the particle's index, which :class:`~tiresnow.dem.simulation.Simulation`
 turns into a :class:`~tiresnow.dem.simulation.HealthError`.
 """
@@ -159,11 +159,11 @@ def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, o
         code = 0
         if not (math.isfinite(v2) and math.isfinite(x + y + z)):
             code = STATUS_NONFINITE
-        elif v2 > v2max:
-            code = STATUS_SPEED
         elif (x < domain_lo[0] or x > domain_hi[0] or y < domain_lo[1] or y > domain_hi[1]
               or z < domain_lo[2] or z > domain_hi[2]):
-            code = STATUS_DOMAIN
+            code = STATUS_DOMAIN  # before the speed: an escape through a wall also flings it
+        elif v2 > v2max:
+            code = STATUS_SPEED
         bad[i] = code
         if code != 0:
             nbad += 1

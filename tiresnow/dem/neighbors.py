@@ -55,6 +55,24 @@ def _bin_particles(pos, cell_size):
     return lo, dims, cstart, members
 
 
+MAX_CELLS_PER_PARTICLE = 64
+
+
+@njit(cache=True)
+def _cell_size(pos, cutoff):
+    """The grid's cell size: the cutoff, doubled until the grid over the particles' bounding box
+    has at most 64 cells per particle (+ 4096). Only a particle far from all others (a free flight
+    in an unbounded domain) triggers it; any cell size >= the cutoff finds every pair."""
+    n = pos.shape[0]
+    ext = np.empty(3)
+    for c in range(3):
+        ext[c] = pos[:, c].max() - pos[:, c].min()
+    size = cutoff
+    while (ext[0] / size + 1.0) * (ext[1] / size + 1.0) * (ext[2] / size + 1.0) > MAX_CELLS_PER_PARTICLE * n + 4096:
+        size *= 2.0
+    return size
+
+
 @njit(inline="always", cache=True)
 def _carry_history(i, key, k, old_start, old_ids, old_hist, old_rhist, hist, rhist, copy_rolling):
     """Copy the history of particle i's old entry for ``key`` (a neighbour or wall id), if it
@@ -81,7 +99,7 @@ def build_pair_list(pos, radius, skin, rolling, old_start, old_nbr, old_hist, ol
     """
     n = pos.shape[0]
     rmax = radius.max()
-    cell_size = 2.0 * rmax + skin
+    cell_size = _cell_size(pos, 2.0 * rmax + skin)
     lo, dims, cstart, members = _bin_particles(pos, cell_size)
     counts = np.zeros(n + 1, dtype=np.int64)
     for i in prange(n):

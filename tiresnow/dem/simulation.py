@@ -73,8 +73,11 @@ class Simulation:
         interactions: pair overrides ``{(i, j): {"friction": ..., ...}}`` (see ``contact_table``).
         skin: Verlet skin [m]; default 0.2 of the largest radius.
         body_skin: skin for rigid-body contacts [m]; default max(skin, largest radius).
-        domain: ``(lo, hi)`` box [m]; a particle leaving it stops the run. Default: the box of the
-            particles at the first run, enlarged by its own size plus 10 radii on every side.
+        domain: ``(lo, hi)`` box [m]; a particle leaving it stops the run. Default (resolved at the
+            first run, :meth:`default_domain`): bounded only where an axis-aligned plane bounds the
+            particles, 10 radii behind it (a centre that far behind a wall passed through it);
+            unbounded (+-inf) in every other direction, so a sphere rolling or flying freely is
+            never stopped by a box it did not know about.
         v_max: speed above which a particle is reported as runaway [m/s].
         background_damping: viscous damping rate c [1/s] on all sphere velocities,
             v <- v exp(-c dt) each step; 0 (default) for physics, > 0 only to settle a bed faster.
@@ -454,11 +457,30 @@ class Simulation:
         self._forces_valid = True
 
     # ------------------------------------------------------------------ running
+    def default_domain(self):
+        """The default health-check box ``(lo, hi)`` [m]: on each axis side faced by a plane whose
+        normal is that axis (a floor, a side wall), the plane's coordinate minus 10 of the largest
+        radii (or the particles' own extent minus as much, if some already lie beyond it); +-inf
+        where no such plane bounds the particles. Inclined planes and bodies bound nothing (a
+        body moves; an inclined plane bounds no axis)."""
+        pad = 10.0 * float(self.radii.max())
+        lo = np.full(3, -np.inf)
+        hi = np.full(3, np.inf)
+        pmin, pmax = self.positions.min(axis=0), self.positions.max(axis=0)
+        for point, normal in zip(self._p_point, self._p_normal):
+            axis = np.flatnonzero(np.abs(normal) > 1.0 - 1e-12)
+            if len(axis) != 1:
+                continue
+            c = int(axis[0])
+            if normal[c] > 0:   # the domain is on the +c side of the plane
+                lo[c] = max(lo[c], min(point[c], pmin[c]) - pad)
+            else:
+                hi[c] = min(hi[c], max(point[c], pmax[c]) + pad)
+        return lo, hi
+
     def _resolve_domain(self):
         if self.domain is None:
-            lo, hi = self.positions.min(axis=0), self.positions.max(axis=0)
-            pad = (hi - lo) + 10.0 * self.radii.max()
-            self.domain = (lo - pad, hi + pad)
+            self.domain = self.default_domain()
 
     def run(self, duration):
         """Advance the simulation by ``duration`` seconds (rounded to whole steps)."""
