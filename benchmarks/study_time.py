@@ -27,6 +27,7 @@ def expected_jobs(cfg):
     deep = 1 if p["control_deep_bed"] else 0
     return {"pack_plate_bed": 1 + deep, "pack_tire_bed": t["repeats"],
             "plate_run": len(p["radii_m"]) * len(p["loads_N"]) + deep,
+            "tire_drop": len(t["loads_N"]) * t["repeats"],
             "tire_run": len(t["loads_N"]) * len(t["slips"]) * t["repeats"]}
 
 

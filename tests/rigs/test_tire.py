@@ -6,7 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tiresnow.rigs import make_tire_bed, run_tire_test, summarize_rrd
+from tiresnow.dem.checkpoint import CheckpointError
+from tiresnow.rigs import drop_tire, make_tire_bed, run_tire_test, summarize_rrd
 from tiresnow.rigs.snow import tire_geometry
 from tiresnow.rigs.tire import build_tire_simulation
 
@@ -47,6 +48,37 @@ def test_time_series_and_recording(run):
     rrd = summarize_rrd(d / "recording.rrd")
     assert {"/particles", "/bodies/tire", "/plots/sinkage_m", "/plots/vertical_force_N"} <= set(rrd["entities"])
     assert rrd["frames"]["/particles"] >= 5 and rrd["size_bytes"] < 5e6
+
+
+def test_a_run_from_the_shared_drop_equals_a_run_that_drops_itself_to_the_bit(cfg, bed, run, tmp_path):
+    """One thread (dem.threads = 1 chunk): the drive from the checkpoint must reproduce the whole
+    time series and every summary quantity exactly; the recording keeps the drop's frames."""
+    s, d = run
+    drop = tmp_path / "drop.npz"
+    drop_tire(cfg, bed, 3000.0, 0, drop, progress=False)
+    s2 = run_tire_test(cfg, bed, 3000.0, 0.1, 0, tmp_path / "run", progress=False, drop=drop)
+    a = pd.read_csv(d / "timeseries.csv")
+    b = pd.read_csv(tmp_path / "run" / "timeseries.csv")
+    assert a.shape == b.shape and a.equals(b)
+    for key, value in s.items():
+        if key != "wall_time_s":
+            assert s2[key] == value or (value != value and s2[key] != s2[key]), key
+    ra, rb = summarize_rrd(d / "recording.rrd"), summarize_rrd(tmp_path / "run" / "recording.rrd")
+    assert ra["frames"] == rb["frames"] and ra["entities"] == rb["entities"]
+
+
+def test_a_checkpoint_of_another_load_or_config_is_refused_in_one_line(cfg, bed, tmp_path):
+    drop = tmp_path / "drop.npz"
+    short = dict(cfg, tire_test=dict(cfg["tire_test"], drop_time_s=0.004))
+    drop_tire(short, bed, 3000.0, 0, drop, progress=False)
+    with pytest.raises(CheckpointError, match=r"^checkpoint .*drop.npz: written for .*load_N.: 3000.0.*5000.0[^\n]*$"):
+        run_tire_test(short, bed, 5000.0, 0.1, 0, tmp_path / "a", progress=False, drop=drop)
+    with pytest.raises(CheckpointError, match="config_hash"):
+        run_tire_test(cfg, bed, 3000.0, 0.1, 0, tmp_path / "b", progress=False, drop=drop)
+    drop.write_bytes(b"not a checkpoint")
+    with pytest.raises(CheckpointError, match="not a readable"):
+        run_tire_test(short, bed, 3000.0, 0.1, 0, tmp_path / "c", progress=False, drop=drop)
+    assert not any((tmp_path / x).exists() for x in "abc")  # refused before anything was written
 
 
 def test_rigid_floor_gives_no_sinkage_and_mu_eq_equal_to_the_friction(cfg, bed, tmp_path):

@@ -17,7 +17,7 @@ from conftest import plate_summaries, plate_timeseries, tire_summaries, tire_tim
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEFILE = ROOT / "Snakefile"
-DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_run"}
+DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_drop", "tire_run"}
 
 
 def snakemake(*args, cwd=ROOT, check=True):
@@ -44,6 +44,7 @@ def test_dry_run_default_config_is_the_papers_design():
     proc = snakemake("-n", "--forceall", "--cores", "2", "--quiet", "rules")  # whatever results/ holds
     counts = job_counts(proc.stdout + proc.stderr)
     assert counts["tire_run"] == 3 * 5 * 15
+    assert counts["tire_drop"] == 3 * 15  # one drop per (load, repeat), shared by the five slips
     assert counts["plate_run"] == 3 * 5 + 1  # + the deep-bed control
     assert counts["pack_tire_bed"] == 15 and counts["pack_plate_bed"] == 2
     assert counts["warmup"] == 1

@@ -238,7 +238,7 @@ class Simulation:
         self.bond_model = model
         return self._append_bonds(model, pairs)
 
-    def _append_bonds(self, model, pairs, check=True):
+    def _append_bonds(self, model, pairs, check=True, invalidate=True):
         ij, par, state, broken = make_bonds(pairs, self.positions, self.radii, *self._inv(), model)
         self.bonds_ij = np.concatenate([self.bonds_ij, ij])
         self.bonds_par = np.concatenate([self.bonds_par, par])
@@ -246,7 +246,8 @@ class Simulation:
         self.bonds_broken = np.concatenate([self.bonds_broken, broken])
         if check and self._dt is not None:
             self._check_dt(self._dt)
-        self._forces_valid = False
+        if invalidate:
+            self._forces_valid = False
         return len(ij)
 
     def enable_pressure_sintering(self, model: BondModel, min_pressure, every_s):
@@ -282,7 +283,10 @@ class Simulation:
             pairs = pressed_pairs(s.positions, s.radii, s.materials_index, s.table.e_eff, s._lists[0], s._lists[1],
                                   min_pressure, s.bonds_ij, s.bonds_broken)
             if len(pairs):
-                s._append_bonds(model, pairs, check=False)  # within the bound checked above
+                # within the bound checked above; the new bonds act from the next force evaluation
+                # (the loads of this step stay valid: re-evaluating them would advance every
+                # contact's history a second time within one step)
+                s._append_bonds(model, pairs, check=False, invalidate=False)
                 s.bonds_sintered_total += len(pairs)
 
         self.add_observer(sinter, every=max(1, int(round(every_s / dt))))

@@ -1,7 +1,8 @@
 """tiresnow.rigs — the study's virtual test rigs on the DEM engine.
 
 - :func:`run_plate_test`  plate-sinkage test (Bekker calibration), :mod:`~tiresnow.rigs.plate`
-- :func:`run_tire_test`   tire driven over snow at a load and slip, :mod:`~tiresnow.rigs.tire`
+- :func:`run_tire_test`   tire driven over snow at a load and slip (from a shared :func:`drop_tire`
+  checkpoint or dropping it itself), :mod:`~tiresnow.rigs.tire`
 - :func:`make_plate_bed`, :func:`make_tire_bed`  the configured snow beds, :mod:`~tiresnow.rigs.snow`
 - :class:`RunRecorder`    rerun recording of a run, :mod:`~tiresnow.rigs.recording`
 - :func:`warmup`          compile every DEM kernel once (numba on-disk cache)
@@ -13,9 +14,9 @@ each file appears under its final name only once complete.
 from .plate import run_plate_test
 from .recording import RunRecorder, summarize_rrd, view
 from .snow import check_fidelity, make_plate_bed, make_tire_bed
-from .tire import run_tire_test
+from .tire import drop_tire, run_tire_test
 
-__all__ = ["run_plate_test", "run_tire_test", "make_plate_bed", "make_tire_bed", "check_fidelity",
+__all__ = ["run_plate_test", "run_tire_test", "drop_tire", "make_plate_bed", "make_tire_bed", "check_fidelity",
            "RunRecorder", "summarize_rrd", "view", "warmup"]
 
 

@@ -35,6 +35,7 @@ the run (:func:`~tiresnow.rigs.measure.overlap_ratios`); Hertz assumes delta << 
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from pathlib import Path
@@ -42,6 +43,8 @@ from pathlib import Path
 import numpy as np
 
 import tiresnow.dem as dem
+from tiresnow.config import config_hash
+from tiresnow.dem import checkpoint
 
 from .measure import detect_steady, overlap_summary, rut_height
 from .probe import attach_probe, finish_run
@@ -121,22 +124,14 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
     return sim, tire, share
 
 
-def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_bed=False, symmetric=None):
-    """Run one tire test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
-    ``out_dir`` (atomically) and return the summary dict (SI)."""
-    symmetric = tire_symmetric(cfg, symmetric)
-    _validate(cfg, bed, load_N, slip, symmetric)
+def _quantities(cfg, bed, sim, tire, share):
+    """The probe's columns {name: f(sim)} and the tire's lowest point f(sim) [m]."""
     t = cfg["tire_test"]
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    wall0 = time.perf_counter()
-    sim, tire, share = build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=rigid_bed, symmetric=symmetric)
     y0 = sim.body(tire).position[1]
     r, b = tire_geometry(cfg)
     surface = bed.surface_height
     grain = cfg["snow"]["particle_radius_m"]
     track = 0.5 * b - t["shoulder_radius_m"]  # the flat tread's half-width: the rut's floor, not its edges
-    duration = t["drop_time_s"] + RAMP_S + t["travel_m"] / t["speed_m_s"]
 
     def low(s):
         return s.body(tire).position[2] - r
@@ -159,10 +154,153 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
         "torque_Nm": lambda s: -share * s.body(tire).contact_torque[1],
         "h1_m": h1,
     }
+    return quantities, low
+
+
+def _duration(cfg):
+    t = cfg["tire_test"]
+    return t["drop_time_s"] + RAMP_S + t["travel_m"] / t["speed_m_s"]
+
+
+def _label(load_N, slip, repeat, progress):
+    return f"tire Fz={load_N:g} N s={slip:g} rep={repeat}" if progress else None
+
+
+def drop_meta(cfg, bed, load_N, repeat, rigid_bed=False, symmetric=None):
+    """What identifies a drop checkpoint: the load, the repeat, the bed (seed, grain count, a
+    position checksum), the rig's flags and the hash of every config key a drop reads (all but
+    ``tire_test.slips`` and ``dem.threads``, which the drop does not depend on)."""
+    c = copy.deepcopy(dict(cfg))
+    c["tire_test"] = {k: v for k, v in c["tire_test"].items() if k != "slips"}
+    c["dem"] = {k: v for k, v in c["dem"].items() if k != "threads"}
+    return {"kind": "tire_drop", "load_N": float(load_N), "repeat": int(repeat), "bed_seed": int(bed.seed),
+            "bed_particles": int(bed.n_particles), "bed_checksum": float(np.asarray(bed.positions).sum()),
+            "rigid_bed": bool(rigid_bed), "symmetric": tire_symmetric(cfg, symmetric), "config_hash": config_hash(c)}
+
+
+class _CaptureRecorder:
+    """Stands in for the run's recorder during the shared drop: keeps the particle frames and tire
+    poses the probe logs, so that each slip run replays them into its own recording (the probe's
+    samples are replayed from its rows). Same frame schedule as :class:`~tiresnow.rigs.recording.RunRecorder`."""
+
+    def __init__(self, frame_interval_s, with_velocities):
+        self.frame_interval_s = frame_interval_s
+        self.with_velocities = with_velocities
+        self._next = -math.inf
+        self.frames = []   # (t, positions, velocities or None, body position, body rotation)
+
+    def log_scalars(self, t, values):
+        pass
+
+    def should_log_frame(self, t):
+        return float(t) >= self._next
+
+    def log_particles(self, t, positions, radii, velocities=None):
+        vel = velocities.copy() if (self.with_velocities and velocities is not None) else None
+        self.frames.append([float(t), positions.copy(), vel, None, None])
+        dt = self.frame_interval_s
+        self._next = (math.floor(float(t) / dt + 1e-6) + 1) * dt - 1e-9 * dt
+
+    def log_body_pose(self, name, t, translation, rotation_matrix):
+        self.frames[-1][3] = np.asarray(translation, float).copy()
+        self.frames[-1][4] = np.asarray(rotation_matrix, float).copy()
+
+    def arrays(self, n):
+        f = self.frames
+        return {"frame_t": np.asarray([x[0] for x in f], float),
+                "frame_pos": np.asarray([x[1] for x in f], float).reshape(len(f), n, 3),
+                "frame_vel": np.asarray([x[2] for x in f], float).reshape(len(f), n, 3) if self.with_velocities
+                else np.zeros((0, n, 3)),
+                "pose_pos": np.asarray([x[3] for x in f], float).reshape(len(f), 3),
+                "pose_rot": np.asarray([x[4] for x in f], float).reshape(len(f), 3, 3)}
+
+
+def drop_steps(cfg, dt, probe_every):
+    """Steps of the shared drop: the last probe sample at or before ``drop_time_s`` (the drive's
+    velocity table is zero up to it, so every slip's run is in this same state then; a probe step
+    is a chunk boundary of every run, so the continued run sums its clock as a run from t = 0)."""
+    return (int(round(cfg["tire_test"]["drop_time_s"] / dt)) // probe_every) * probe_every
+
+
+def drop_tire(cfg, bed, load_N, repeat, path, progress=True, rigid_bed=False, symmetric=None):
+    """Drop the tire on ``bed`` under ``load_N`` and let it settle (the drive's first
+    ``drop_steps``), then write the whole state, the probe's samples and the recording's frames
+    so far to the checkpoint ``path`` (:mod:`tiresnow.dem.checkpoint`, atomically): the start of
+    every slip's :func:`run_tire_test` of this (load, repeat). Returns the number of steps run."""
+    symmetric = tire_symmetric(cfg, symmetric)
+    _validate(cfg, bed, load_N, 0.0, symmetric)
+    sim, tire, share = build_tire_simulation(cfg, bed, load_N, 0.0, rigid_bed=rigid_bed, symmetric=symmetric)
+    quantities, _ = _quantities(cfg, bed, sim, tire, share)
+    quiet = dict(cfg, recording=dict(cfg["recording"], enabled=False))
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    probe, every = attach_probe(sim, quiet, path.parent, quantities, duration_s=_duration(cfg), body=tire,
+                                body_name="tire", color=(40, 40, 40), label=_label(load_N, "drop", repeat, progress))
+    rec = cfg["recording"]
+    if rec["enabled"]:
+        probe.recorder = _CaptureRecorder(max(rec["frame_interval_s"], _duration(cfg) / 100.0),
+                                          rec["color_by"] == "speed")
+    n = drop_steps(cfg, sim.dt, every)
+    sim.run_steps(n)
+    extra = {"probe_rows": np.asarray(probe.rows, float).reshape(-1, 1 + len(quantities))}
+    if probe.recorder is not None:
+        extra.update(probe.recorder.arrays(sim.n_particles))
+    tmp = path.with_name(f".{path.stem}.part.npz")
+    try:
+        checkpoint.save(tmp, sim, drop_meta(cfg, bed, load_N, repeat, rigid_bed, symmetric), extra)
+        tmp.replace(path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return n
+
+
+def _resume(sim, probe, drop, meta):
+    """Load the drop checkpoint into ``sim`` and replay its samples and frames into ``probe``."""
+    x = checkpoint.restore(drop, sim, meta)
+    rows = x["probe_rows"]
+    if rows.shape[1] != 1 + len(probe.quantities):
+        raise checkpoint.CheckpointError(f"checkpoint {drop}: probe rows of {rows.shape[1]} columns, "
+                                         f"the probe has {1 + len(probe.quantities)}")
+    probe.rows = [list(r) for r in rows.tolist()]
+    rec = probe.recorder
+    if rec is None:
+        return
+    if "frame_t" not in x or (rec.color_by == "speed" and len(x["frame_vel"]) != len(x["frame_t"])):
+        raise checkpoint.CheckpointError(f"checkpoint {drop}: no recording frames of the drop for this recording")
+    for r in rows:
+        rec.log_scalars(float(r[0]), dict(zip(probe.quantities, map(float, r[1:]))))
+    for k, t in enumerate(x["frame_t"]):
+        vel = x["frame_vel"][k] if rec.color_by == "speed" else None
+        rec.log_particles(float(t), x["frame_pos"][k], sim.radii, vel)
+        rec.log_body_pose(probe.body_name, float(t), x["pose_pos"][k], x["pose_rot"][k])
+
+
+def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_bed=False, symmetric=None,
+                  drop=None):
+    """Run one tire test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
+    ``out_dir`` (atomically) and return the summary dict (SI).
+
+    ``drop``: a checkpoint of :func:`drop_tire` for this (load, repeat, bed, config) to start
+    from instead of dropping the tire again; the result is the same to the bit (same threads)."""
+    symmetric = tire_symmetric(cfg, symmetric)
+    _validate(cfg, bed, load_N, slip, symmetric)
+    t = cfg["tire_test"]
+    if drop is not None:  # refuse a checkpoint of another run before anything is built or written
+        checkpoint.check(drop, drop_meta(cfg, bed, load_N, repeat, rigid_bed, symmetric))
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    wall0 = time.perf_counter()
+    sim, tire, share = build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=rigid_bed, symmetric=symmetric)
+    r, b = tire_geometry(cfg)
+    surface = bed.surface_height
+    grain = cfg["snow"]["particle_radius_m"]
+    duration = _duration(cfg)
+    quantities, low = _quantities(cfg, bed, sim, tire, share)
     probe, _ = attach_probe(sim, cfg, out_dir, quantities, duration_s=duration, body=tire, body_name="tire",
-                            color=(40, 40, 40),
-                            label=f"tire Fz={load_N:g} N s={slip:g} rep={repeat}" if progress else None)
-    sim.run(duration)
+                            color=(40, 40, 40), label=_label(load_N, slip, repeat, progress))
+    if drop is not None:
+        _resume(sim, probe, drop, drop_meta(cfg, bed, load_N, repeat, rigid_bed, symmetric))
+    sim.run_steps(int(round(duration / sim.dt)) - sim.step_count)  # = sim.run(duration) from t = 0
 
     cols = probe.columns()
     fz = np.where(cols["vertical_force_N"] != 0.0, cols["vertical_force_N"], np.nan)

@@ -86,6 +86,7 @@ def tire_dir(load, slip, repeat):
 
 PLATE_RUN = f"{RDIR}/plate/{{bed}}/radius{{radius}}m_load{{load}}N"
 TIRE_RUN = f"{RDIR}/tire/load{{load}}N_slip{{slip}}_rep{{repeat}}"
+TIRE_DROP = f"{RDIR}/tire_drops/load{{load}}N_rep{{repeat}}.npz"
 
 
 def run_outputs(run_dir):

@@ -1,11 +1,41 @@
-# Tire runs per (load, slip, repeat) and the steady-state table.
+# Tire runs per (load, slip, repeat), from one shared drop per (load, repeat), and the
+# steady-state table.
+
+
+rule tire_drop:
+    """The tire dropped on the bed of repeat {repeat} under {load} N and settled (the first
+    tire_test.drop_time_s of every tire run, identical for all slips): a checkpoint of the whole
+    state that each slip's tire_run of this (load, repeat) continues from, to the bit."""
+    input:
+        bed=f"{RDIR}/beds/tire_rep{{repeat}}.npz",
+        warmup=ancient(WARMUP),
+    output:
+        drop=TIRE_DROP,
+    log:
+        f"{LOGS}/tire_drop/load{{load}}N_rep{{repeat}}.log",
+    benchmark:
+        f"{BENCH}/tire_drop/load{{load}}N_rep{{repeat}}.tsv"
+    threads: DEM_THREADS
+    resources:
+        mem_mb=RES["dem_mem_mb"],
+        runtime=RES["tire_runtime_min"],
+    params:
+        cfg=rig_config("tire"),
+        load_N=lambda w: design_value("tire_test.loads_N", w.load),
+        repeat=lambda w: int(w.repeat),
+    conda:
+        ENV
+    script:
+        "../scripts/drop_tire.py"
 
 
 rule tire_run:
-    """One tire DEM run: dropped under {load} N, then driven at tire_test.speed_m_s with slip
-    {slip} over the bed of repeat {repeat}; steady state detected, not assumed."""
+    """One tire DEM run: from the shared drop under {load} N (tire_drop), driven at
+    tire_test.speed_m_s with slip {slip} over the bed of repeat {repeat}; steady state detected,
+    not assumed."""
     input:
         bed=f"{RDIR}/beds/tire_rep{{repeat}}.npz",
+        drop=TIRE_DROP,
         warmup=ancient(WARMUP),
     output:
         **run_outputs(TIRE_RUN),

@@ -1,5 +1,6 @@
-"""Rule tire_run: one tire DEM run at (load, slip) on the bed of one repeat. The rig writes
-timeseries.csv, summary.json and recording.rrd into the run directory, each atomically."""
+"""Rule tire_run: one tire DEM run at (load, slip) on the bed of one repeat, continued from the
+shared drop of its (load, repeat). The rig writes timeseries.csv, summary.json and recording.rrd
+into the run directory, each atomically."""
 
 from pathlib import Path
 
@@ -18,7 +19,7 @@ def main(snakemake):
         p = snakemake.params
         bed = load_bed(snakemake.input.bed)
         out_dir = Path(snakemake.output.summary).parent
-        s = run_tire_test(cfg, bed, p.load_N, p.slip, p.repeat, out_dir, progress=True)
+        s = run_tire_test(cfg, bed, p.load_N, p.slip, p.repeat, out_dir, progress=True, drop=snakemake.input.drop)
         log.info("tire Fz = %g N, s = %g, repeat %d: sinkage %.2f mm, mu_eq %.3f, steady %s, %.0f s wall",
                  p.load_N, p.slip, p.repeat, 1e3 * s["sinkage_m"], s["mu_eq"], s["steady"], s["wall_time_s"])
         missing = [f for f in snakemake.output if not Path(f).is_file()]
