@@ -213,22 +213,12 @@ def bond_critical_timestep(bonds_ij, bonds_par, masses, radii, sintering: BondMo
 
 
 @njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
-def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_state,
-               bonds_broken, dt, fb, tb):
-    """Add bond ``k``'s loads to the force/torque buffers ``fb, tb``; return 1 if it broke."""
-    i = bonds_ij[k, 0]
-    j = bonds_ij[k, 1]
-    ri = radius[i]
-    rj = radius[j]
-    dx = pos[j, 0] - pos[i, 0]
-    dy = pos[j, 1] - pos[i, 1]
-    dz = pos[j, 2] - pos[i, 2]
-    d = math.sqrt(dx * dx + dy * dy + dz * dz)
-    nx = dx / d
-    ny = dy / d
-    nz = dz / d
-    li = ri + 0.5 * (d - ri - rj)      # bond centre distance from i's and j's centres
-    lj = d - li
+def bond_load(k, nx, ny, nz, d, vx, vy, vz, wx, wy, wz, bonds_par, bonds_state, bonds_broken, dt):
+    """Bond ``k``'s force and moment on j, ``(broke, fx, fy, fz, mx, my, mz)``, from the pair's
+    geometry (unit normal n from i to j, centre distance d) and relative motion (v: velocity of
+    j's surface w.r.t. i's at the bond centre; w = w_j - w_i); updates the bond's state, or marks
+    it broken (then the loads are zero). The caller applies -F, -M to i and the moments of the
+    forces about both centres (levers +li n for i, -lj n for j)."""
     d0 = bonds_par[k, 0]
     rb = bonds_par[k, 1]
     kn = bonds_par[k, 2]
@@ -236,21 +226,10 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     area = math.pi * rb * rb
     inertia = 0.25 * math.pi * rb * rb * rb * rb
     polar = 2.0 * inertia
-    if inv_mass[i] + inv_mass[j] == 0.0:
-        return 0
-    # relative velocity of j's surface w.r.t. i's at the bond centre
-    vix, viy, viz = surface_velocity(vel, omega, i, li, nx, ny, nz)
-    vjx, vjy, vjz = surface_velocity(vel, omega, j, -lj, nx, ny, nz)
-    vx = vjx - vix
-    vy = vjy - viy
-    vz = vjz - viz
     vn = vx * nx + vy * ny + vz * nz
     vtx = vx - vn * nx
     vty = vy - vn * ny
     vtz = vz - vn * nz
-    wx = omega[j, 0] - omega[i, 0]
-    wy = omega[j, 1] - omega[i, 1]
-    wz = omega[j, 2] - omega[i, 2]
     wn = wx * nx + wy * ny + wz * nz
     wbx = wx - wn * nx
     wby = wy - wn * ny
@@ -275,7 +254,7 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     comp = bonds_par[k, PAR_COMP]
     if sigma >= bonds_par[k, 4] or tau >= bonds_par[k, 5] or (comp > 0.0 and fn / area + bend >= comp):
         bonds_broken[k] = 1
-        return 1
+        return 1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     st[0] = sx
     st[1] = sy
     st[2] = sz
@@ -291,12 +270,40 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     cb = bonds_par[k, 9]
     ct = bonds_par[k, 10]
     fnt = fn - cn * vn
-    fjx = fnt * nx + sx - cs * vtx
-    fjy = fnt * ny + sy - cs * vty
-    fjz = fnt * nz + sz - cs * vtz
-    mjx = mt * nx - ct * wn * nx + bx - cb * wbx
-    mjy = mt * ny - ct * wn * ny + by - cb * wby
-    mjz = mt * nz - ct * wn * nz + bz - cb * wbz
+    return (0, fnt * nx + sx - cs * vtx, fnt * ny + sy - cs * vty, fnt * nz + sz - cs * vtz,
+            mt * nx - ct * wn * nx + bx - cb * wbx, mt * ny - ct * wn * ny + by - cb * wby,
+            mt * nz - ct * wn * nz + bz - cb * wbz)
+
+
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
+def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_state,
+               bonds_broken, dt, fb, tb):
+    """Add bond ``k``'s loads to the force/torque buffers ``fb, tb``; return 1 if it broke.
+    (The force loop evaluates a bond where it visits its pair; this is for the bonds whose pair
+    is not in the neighbour list, see :func:`map_bonds`.)"""
+    i = bonds_ij[k, 0]
+    j = bonds_ij[k, 1]
+    if inv_mass[i] + inv_mass[j] == 0.0:
+        return 0
+    ri = radius[i]
+    rj = radius[j]
+    dx = pos[j, 0] - pos[i, 0]
+    dy = pos[j, 1] - pos[i, 1]
+    dz = pos[j, 2] - pos[i, 2]
+    d = math.sqrt(dx * dx + dy * dy + dz * dz)
+    nx = dx / d
+    ny = dy / d
+    nz = dz / d
+    li = ri + 0.5 * (d - ri - rj)      # bond centre distance from i's and j's centres
+    lj = d - li
+    # relative velocity of j's surface w.r.t. i's at the bond centre
+    vix, viy, viz = surface_velocity(vel, omega, i, li, nx, ny, nz)
+    vjx, vjy, vjz = surface_velocity(vel, omega, j, -lj, nx, ny, nz)
+    broke, fjx, fjy, fjz, mjx, mjy, mjz = bond_load(
+        k, nx, ny, nz, d, vjx - vix, vjy - viy, vjz - viz, omega[j, 0] - omega[i, 0], omega[j, 1] - omega[i, 1],
+        omega[j, 2] - omega[i, 2], bonds_par, bonds_state, bonds_broken, dt)
+    if broke:
+        return 1
     fb[j, 0] += fjx
     fb[j, 1] += fjy
     fb[j, 2] += fjz
@@ -314,3 +321,30 @@ def bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par, bonds_
     tb[i, 1] += -li * cy - mjy
     tb[i, 2] += -li * cz - mjz
     return 0
+
+
+@njit(cache=True)
+def map_bonds(start, nbr, bonds_ij, bonds_broken):
+    """Where each intact bond's pair sits in the half neighbour list: ``pair_bond`` (K,) int32,
+    the bond index of list entry k or -1, and ``orphans``, the intact bonds whose pair (i < j
+    stored as such) is not listed (a bond stretched beyond the list's cutoff, or one stored as
+    i > j): the force loop evaluates the first where it visits the pair, the second on their own."""
+    pair_bond = np.full(nbr.shape[0], -1, dtype=np.int32)
+    orphan = np.zeros(bonds_ij.shape[0], dtype=np.bool_)
+    n = start.shape[0] - 1
+    for b in range(bonds_ij.shape[0]):
+        if bonds_broken[b]:
+            continue
+        i = bonds_ij[b, 0]
+        j = bonds_ij[b, 1]
+        found = False
+        if i < j and i < n:
+            for k in range(start[i], start[i + 1]):
+                if nbr[k] == j:
+                    if pair_bond[k] < 0:  # a second intact bond on the same pair goes on its own
+                        pair_bond[k] = b
+                        found = True
+                    break
+        if not found:
+            orphan[b] = True
+    return pair_bond, np.nonzero(orphan)[0]

@@ -107,6 +107,7 @@ def restore(path, sim, meta=None):
         for k in _PARTICLE + _BONDS:
             setattr(sim, k, z[f"p_{k}" if k in _PARTICLE else f"bd_{k}"].copy())
         sim._lists = tuple(z[f"l_{k}"].copy() for k in _LISTS)
+        sim._map_bonds()
         for k in _BODY:
             sim._b[k] = z[f"b_{k}"].copy()
         for k in _SCALARS:

@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from ._numba import FASTMATH, njit, prange
-from .bonds import bond_force
+from .bonds import bond_force, bond_load
 from .contact import contact_law, forget_history, sphere_overlap_area, surface_velocity, wall_overlap_area
 from .geometry import plane_distance, rounded_cylinder_distance
 
@@ -28,7 +28,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                    wstart, wid, whist, wrhist,
                    p_point, p_normal, p_mat,
                    b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
-                   bonds_ij, bonds_par, bonds_state, bonds_broken,
+                   bonds_ij, bonds_par, bonds_state, bonds_broken, pair_bond, orphans,
                    e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
                    rolling_model, eta_r, dt, f_buf, t_buf, wall_buf):
     """Add every contact and bond force to the per-chunk buffers (see module docstring).
@@ -40,13 +40,15 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
     ``start`` (N+1,) CSR offsets of the half neighbour list ``nbr`` (j > i) with histories
     ``hist`` (K, 4), ``rhist`` (K, 3); ``wstart, wid, whist, wrhist`` the same for wall contacts (wall id
     < P: plane, else body id + P); ``b_geom`` (B, 3) = radius, half-width, edge radius;
-    bonds as in :mod:`tiresnow.dem.bonds`; ``f_buf, t_buf`` (nt, N, 3); ``wall_buf`` (nt, P + B, 12).
+    bonds as in :mod:`tiresnow.dem.bonds`, ``pair_bond, orphans`` their place in the list
+    (:func:`~tiresnow.dem.bonds.map_bonds`): a bond is evaluated where its pair is visited, with
+    the contact's geometry and relative motion; ``f_buf, t_buf`` (nt, N, 3); ``wall_buf`` (nt, P + B, 12).
     Returns the number of bonds broken during this call.
     """
     n = pos.shape[0]
     nt = f_buf.shape[0]
     n_planes = p_point.shape[0]
-    n_bonds = bonds_ij.shape[0]
+    n_orphans = orphans.shape[0]
     plastic = yield_p.max() > 0.0  # loop-invariant: an elastic table keeps the elastic loop
     broken_now = 0
     for t in prange(nt):
@@ -63,7 +65,7 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
             ri = radius[i]
             mi = material[i]
             ii = inv_mass[i]
-            # ---------------- sphere-sphere ----------------
+            # ---------------- sphere-sphere (contact and bond, where the pair is visited) ----------------
             for k in range(start[i], start[i + 1]):
                 j = nbr[k]
                 dx = pos[j, 0] - xi
@@ -72,8 +74,12 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 rj = radius[j]
                 rs = ri + rj
                 d2 = dx * dx + dy * dy + dz * dz
-                if d2 >= rs * rs:
+                touching = d2 < rs * rs
+                if not touching:
                     forget_history(hist, rhist, k, rolling_model)
+                bk = pair_bond[k]
+                bonded = bk >= 0 and bonds_broken[bk] == 0
+                if not (touching or bonded):
                     continue
                 inv_sum = ii + inv_mass[j]
                 if inv_sum == 0.0:
@@ -84,40 +90,71 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 ny = dy * inv_d
                 nz = dz * inv_d
                 delta = rs - d
-                li = ri - 0.5 * delta      # lever arm from i's centre to the contact point
+                li = ri - 0.5 * delta      # lever arm from i's centre to the contact point (= bond centre)
                 lj = rj - 0.5 * delta
                 # surface velocities at the contact point
                 vix, viy, viz = surface_velocity(vel, omega, i, li, nx, ny, nz)
                 vjx, vjy, vjz = surface_velocity(vel, omega, j, -lj, nx, ny, nz)
-                mj = material[j]
-                kc = coh[mi, mj]
-                area = sphere_overlap_area(d, ri, rj) if kc > 0.0 else 0.0
-                (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
-                    nx, ny, nz, delta, ri * rj / rs, 1.0 / inv_sum,
-                    e_eff[mi, mj], g_eff[mi, mj], beta[mi, mj], mu[mi, mj], mu_r[mi, mj], kc, area,
-                    yield_p[mi, mj] if plastic else 0.0, sinter[mi, mj] if plastic else 0.0,
-                    vjx - vix, vjy - viy, vjz - viz,
-                    omega[i, 0] - omega[j, 0], omega[i, 1] - omega[j, 1], omega[i, 2] - omega[j, 2],
-                    dt, hist, rhist, k, rolling_model, 1.0 / (inv_inertia[i] + inv_inertia[j]), eta_r)
-                fx = fnx + ftx
-                fy = fny + fty
-                fz = fnz + ftz
+                fx = 0.0   # force on i
+                fy = 0.0
+                fz = 0.0
+                gx = 0.0   # the part of it with a moment about the centres (contact: tangential)
+                gy = 0.0
+                gz = 0.0
+                mx = 0.0   # moment on i (rolling resistance, bond twist and bending)
+                my = 0.0
+                mz = 0.0
+                if touching:
+                    mj = material[j]
+                    kc = coh[mi, mj]
+                    area = sphere_overlap_area(d, ri, rj) if kc > 0.0 else 0.0
+                    (fnx, fny, fnz, ftx, fty, ftz, mrx, mry, mrz) = contact_law(
+                        nx, ny, nz, delta, ri * rj / rs, 1.0 / inv_sum,
+                        e_eff[mi, mj], g_eff[mi, mj], beta[mi, mj], mu[mi, mj], mu_r[mi, mj], kc, area,
+                        yield_p[mi, mj] if plastic else 0.0, sinter[mi, mj] if plastic else 0.0,
+                        vjx - vix, vjy - viy, vjz - viz,
+                        omega[i, 0] - omega[j, 0], omega[i, 1] - omega[j, 1], omega[i, 2] - omega[j, 2],
+                        dt, hist, rhist, k, rolling_model, 1.0 / (inv_inertia[i] + inv_inertia[j]), eta_r)
+                    fx = fnx + ftx
+                    fy = fny + fty
+                    fz = fnz + ftz
+                    gx = ftx
+                    gy = fty
+                    gz = ftz
+                    mx = mrx
+                    my = mry
+                    mz = mrz
+                if bonded:
+                    broke, bfx, bfy, bfz, bmx, bmy, bmz = bond_load(
+                        bk, nx, ny, nz, d, vjx - vix, vjy - viy, vjz - viz,
+                        omega[j, 0] - omega[i, 0], omega[j, 1] - omega[i, 1], omega[j, 2] - omega[i, 2],
+                        bonds_par, bonds_state, bonds_broken, dt)
+                    broken_now += broke
+                    fx -= bfx   # (the bond's loads are those on j)
+                    fy -= bfy
+                    fz -= bfz
+                    gx -= bfx
+                    gy -= bfy
+                    gz -= bfz
+                    mx -= bmx
+                    my -= bmy
+                    mz -= bmz
                 fb[i, 0] += fx
                 fb[i, 1] += fy
                 fb[i, 2] += fz
                 fb[j, 0] -= fx
                 fb[j, 1] -= fy
                 fb[j, 2] -= fz
-                # torque of the tangential force: (+li n) x Ft on i, (-lj n) x (-Ft) on j
-                cx = ny * ftz - nz * fty
-                cy = nz * ftx - nx * ftz
-                cz = nx * fty - ny * ftx
-                tb[i, 0] += li * cx + mrx
-                tb[i, 1] += li * cy + mry
-                tb[i, 2] += li * cz + mrz
-                tb[j, 0] += lj * cx - mrx
-                tb[j, 1] += lj * cy - mry
-                tb[j, 2] += lj * cz - mrz
+                # moments: (+li n) x G + M on i, (-lj n) x (-G) - M on j
+                cx = ny * gz - nz * gy
+                cy = nz * gx - nx * gz
+                cz = nx * gy - ny * gx
+                tb[i, 0] += li * cx + mx
+                tb[i, 1] += li * cy + my
+                tb[i, 2] += li * cz + mz
+                tb[j, 0] += lj * cx - mx
+                tb[j, 1] += lj * cy - my
+                tb[j, 2] += lj * cz - mz
             # ---------------- sphere-wall and sphere-body ----------------
             # (a fixed sphere still meets bodies: a rigid floor of grains; never planes)
             for k in range(wstart[i], wstart[i + 1]):
@@ -205,10 +242,11 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
                 bb[w, 9] -= ftx
                 bb[w, 10] -= fty
                 bb[w, 11] -= ftz
-        # ---------------- parallel bonds ----------------
-        k0 = t * n_bonds // nt
-        k1 = (t + 1) * n_bonds // nt
-        for k in range(k0, k1):
+        # ---------------- bonds whose pair is not listed (map_bonds) ----------------
+        k0 = t * n_orphans // nt
+        k1 = (t + 1) * n_orphans // nt
+        for q in range(k0, k1):
+            k = orphans[q]
             if bonds_broken[k]:
                 continue
             broken_now += bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par,

@@ -25,6 +25,7 @@ import math
 import numpy as np
 
 from ._numba import FASTMATH, njit, prange
+from .bonds import map_bonds
 from .forces import compute_forces
 from .neighbors import build_pair_list, build_wall_list
 
@@ -190,7 +191,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
             p_point, p_normal, p_mat,
             b_pos, b_rot, b_axis, b_vel, b_omega, b_geom, b_mat, b_inv_mass, b_inv_inertia, b_free,
             b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, b_pos_build, b_axis_build,
-            bonds_ij, bonds_par, bonds_state, bonds_broken,
+            bonds_ij, bonds_par, bonds_state, bonds_broken, pair_bond, orphans,
             e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
             f_buf, t_buf, wall_buf, wall_out, ext_force,
             domain_lo, domain_hi, v_max, counters):
@@ -198,7 +199,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
 
     ``force, torque, wall_out`` must hold the loads at ``t0`` on entry and hold those at the
     end time on return. Returns the (possibly rebuilt) lists ``(start, nbr, hist, rhist,
-    wstart, wid, whist, wrhist)``. ``counters`` (int64, 5): rebuilds, bonds broken, status,
+    wstart, wid, whist, wrhist)`` and the bonds' places in them ``(pair_bond, orphans)``. ``counters`` (int64, 5): rebuilds, bonds broken, status,
     offending particle, steps completed.
     """
     half = 0.5 * dt
@@ -218,6 +219,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
             wstart, wid, whist, wrhist = build_wall_list(pos, radius, skin, body_skin, rolling, p_point,
                                                          p_normal, b_pos, b_axis, b_geom,
                                                          wstart, wid, whist, wrhist)
+            pair_bond, orphans = map_bonds(start, nbr, bonds_ij, bonds_broken)
             pos_build[:] = pos
             b_pos_build[:] = b_pos
             b_axis_build[:] = b_axis
@@ -226,7 +228,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                                              start, nbr, hist, rhist, wstart, wid, whist, wrhist,
                                              p_point, p_normal, p_mat,
                                              b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
-                                             bonds_ij, bonds_par, bonds_state, bonds_broken,
+                                             bonds_ij, bonds_par, bonds_state, bonds_broken, pair_bond, orphans,
                                              e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
                                              rolling_model, eta_r, dt, f_buf, t_buf, wall_buf)
         nbad = _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force,
@@ -245,4 +247,4 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                     counters[C_INDEX] = i
                     break
             break
-    return start, nbr, hist, rhist, wstart, wid, whist, wrhist
+    return start, nbr, hist, rhist, wstart, wid, whist, wrhist, pair_bond, orphans

@@ -30,7 +30,7 @@ import numpy as np
 
 from . import integrator as _int
 from .bodies import RigidBody
-from .bonds import N_PAR, BondModel, bond_critical_timestep, find_bond_pairs, make_bonds, pressed_pairs
+from .bonds import N_PAR, BondModel, bond_critical_timestep, find_bond_pairs, make_bonds, map_bonds, pressed_pairs
 from .contact import ROLLING_MODELS
 from .forces import allocate_buffers, compute_forces, reduce_buffers
 from .materials import Material, contact_table, rayleigh_timestep
@@ -154,6 +154,7 @@ class Simulation:
         self.bonds_broken = np.zeros(0, dtype=np.uint8)
 
         self._lists = None      # (start, nbr, hist, rhist, wstart, wid, whist, wrhist)
+        self._bond_map = (np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int64))  # (pair_bond, orphans)
         self._needs_rebuild = True
         self._forces_valid = False
 
@@ -246,6 +247,7 @@ class Simulation:
         self.bonds_broken = np.concatenate([self.bonds_broken, broken])
         if check and self._dt is not None:
             self._check_dt(self._dt)
+        self._map_bonds()
         if invalidate:
             self._forces_valid = False
         return len(ij)
@@ -420,11 +422,19 @@ class Simulation:
         wlists = build_wall_list(self.positions, self.radii, self.skin, self.body_skin, rolling,
                                  self._p_point, self._p_normal, b["pos"], b["axis"], b["geom"], *old[4:])
         self._lists = (start, nbr, hist, rhist) + tuple(wlists)
+        self._map_bonds()
         self._pos_build = self.positions.copy()
         b["pos_build"] = b["pos"].copy()
         b["axis_build"] = b["axis"].copy()
         self._needs_rebuild = False
         self.n_rebuilds += 1
+
+    def _map_bonds(self):
+        """Place the bonds in the pair list (:func:`~tiresnow.dem.bonds.map_bonds`)."""
+        if self._lists is None:
+            self._bond_map = (np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int64))
+        else:
+            self._bond_map = map_bonds(self._lists[0], self._lists[1], self.bonds_ij, self.bonds_broken)
 
     def _buffers(self):
         nw = len(self._p_mat) + len(self.bodies)
@@ -454,7 +464,7 @@ class Simulation:
             self.positions, self.velocities, self.angular_velocities, self.radii, self.masses, inv_mass,
             inv_inertia, self.materials_index, *self._lists, self._p_point, self._p_normal, self._p_mat,
             b["pos"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"],
-            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
+            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken, *self._bond_map,
             *self._table_args(), ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.dt,
             f_buf, t_buf, w_buf)
         reduce_buffers(f_buf, t_buf, w_buf, self.external_forces, self.forces, self.torques, self.wall_loads)
@@ -531,10 +541,11 @@ class Simulation:
             b["pos"], b["rot"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"], b["inv_mass"],
             b["inv_inertia"], b["free"], b["gravity"], b["damping"], b["vt_t"], b["vt_v"], b["vt_n"],
             b["ld_t"], b["ld_v"], b["ld_n"], b["pos_build"], b["axis_build"],
-            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
+            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken, *self._bond_map,
             *self._table_args(), f_buf, t_buf, w_buf, self.wall_loads, self.external_forces,
             self.domain[0], self.domain[1], self.v_max, counters)
-        self._lists = lists
+        self._lists = lists[:8]
+        self._bond_map = lists[8:]
         done = int(counters[_int.C_STEPS])
         self.step_count += done
         self.time += done * dt
@@ -581,7 +592,7 @@ class Simulation:
         arrays = [self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
                   self.radii, self.masses, self.materials_index, self.fixed, self.bonds_ij,
                   self.bonds_par, self.bonds_state, self.bonds_broken, getattr(self, "_pos_build", np.zeros(0))]
-        arrays += list(self._lists or ()) + list(getattr(self, "_bufs", ()))
+        arrays += list(self._lists or ()) + list(getattr(self, "_bufs", ())) + list(getattr(self, "_bond_map", ()))
         return int(sum(a.nbytes for a in arrays)) + 2 * 8 * 4 * self.n_particles  # + run scratch (disp2, bad, inv)
 
 
