@@ -10,7 +10,10 @@ Modules, each one idea (read top to bottom):
 - :mod:`~tiresnow.dem.neighbors`   cell grid + Verlet lists with skin and history transfer
 - :mod:`~tiresnow.dem.forces`      the force loops (pairs, walls, bodies, bonds), per-chunk buffers
 - :mod:`~tiresnow.dem.integrator`  velocity Verlet, list upkeep, health checks (compiled loop)
-- :mod:`~tiresnow.dem.simulation`  the Simulation object and its run loop with observers
+- :mod:`~tiresnow.dem.simulation`  the Simulation object and its run loop with updaters and observers
+- :mod:`~tiresnow.dem.timestep`    the time-step policy (stable limit, default, check)
+- :mod:`~tiresnow.dem.sintering`   pressure sintering, an updater (it adds bonds during a run)
+- :mod:`~tiresnow.dem.checkpoint`  the whole engine state saved and restored to the bit
 - :mod:`~tiresnow.dem.observers`   time-series probe, progress line
 - :mod:`~tiresnow.dem.quantities`  energies and other measurements
 - :mod:`~tiresnow.dem.packing`     settled, bonded snow beds; save/load (npz)

@@ -5,7 +5,7 @@ A checkpoint holds every array the compiled step reads or carries from one step 
 particle state and loads, Verlet lists with their contact histories and build positions, bonds
 (with their shear and moment state), body poses and velocities, the wall/body loads, and the
 counters and clocks (time, step, rebuilds, bonds broken or sintered), plus the step at which each
-observer is next due (the run loop's chunk boundaries, which fix the floating-point sum of the
+updater and observer is next due (the run loop's chunk boundaries, which fix the floating-point sum of the
 clock). It does not hold what the caller rebuilds from its own inputs: materials, planes, body
 specifications (shape, tables), observers themselves. :func:`restore` therefore loads into a
 simulation set up the same way, and refuses, in one line, a file of another format version, of
@@ -50,7 +50,7 @@ def save(path, sim, meta=None, extra=None):
     data["wall_loads"] = sim.wall_loads
     data["dt"] = np.asarray(sim.dt)
     data["domain"] = np.stack(sim.domain) if sim.domain is not None else np.full((2, 3), np.nan)
-    data["observers"] = np.asarray([[o[1], o[2]] for o in sim._observers], dtype=np.int64).reshape(-1, 2)
+    data["observers"] = np.asarray([[o[1], o[2]] for o in sim._schedule()], dtype=np.int64).reshape(-1, 2)
     data["counts"] = np.asarray([sim.n_particles, len(sim._p_mat), len(sim.bodies)], dtype=np.int64)
     for k, v in (extra or {}).items():
         data[f"x_{k}"] = np.asarray(v)
@@ -98,7 +98,7 @@ def restore(path, sim, meta=None):
         if z["counts"].tolist() != counts:
             raise CheckpointError(f"checkpoint {path}: (particles, planes, bodies) = {z['counts'].tolist()}, "
                                   f"the simulation has {counts}")
-        every = [o[1] for o in sim._observers]
+        every = [o[1] for o in sim._schedule()]
         if z["observers"][:, 0].tolist() != every:
             raise CheckpointError(f"checkpoint {path}: observer intervals {z['observers'][:, 0].tolist()} steps, "
                                   f"the simulation has {every}")
@@ -117,7 +117,7 @@ def restore(path, sim, meta=None):
         sim.wall_loads[:] = z["wall_loads"]
         dom = z["domain"]
         sim.domain = None if np.isnan(dom).all() else (dom[0].copy(), dom[1].copy())
-        for o, (_, nxt) in zip(sim._observers, z["observers"]):
+        for o, (_, nxt) in zip(sim._schedule(), z["observers"]):
             o[2] = int(nxt)
         sim._needs_rebuild = False
         sim._forces_valid = True

@@ -254,27 +254,40 @@ def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, materia
     return broken_now
 
 
-@njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
-def reduce_buffers(f_buf, t_buf, wall_buf, ext_force, force, torque, wall_out):
-    """Sum the per-thread buffers in thread order into ``force``, ``torque``, ``wall_out``;
-    ``ext_force`` (N, 3) [N] is added to the spheres' forces. The sphere buffers are left
-    zeroed for the next :func:`compute_forces` (which only adds to them)."""
+@njit(inline="always", cache=True)
+def sum_chunks(f_buf, t_buf, ext_force, force, torque, i):
+    """The one force reduction: sphere i's force = ext_force[i] + the chunk buffers in chunk
+    order, its torque = the buffers in chunk order; the buffers are left zeroed for the next
+    :func:`compute_forces` (which only adds to them)."""
     nt = f_buf.shape[0]
-    n = force.shape[0]
-    for i in prange(n):
-        for c in range(3):
-            sf = 0.0
-            st = 0.0
-            for t in range(nt):
-                sf += f_buf[t, i, c]
-                st += t_buf[t, i, c]
-                f_buf[t, i, c] = 0.0
-                t_buf[t, i, c] = 0.0
-            force[i, c] = sf + ext_force[i, c]
-            torque[i, c] = st
+    for c in range(3):
+        sf = ext_force[i, c]
+        st = 0.0
+        for t in range(nt):
+            sf += f_buf[t, i, c]
+            st += t_buf[t, i, c]
+            f_buf[t, i, c] = 0.0
+            t_buf[t, i, c] = 0.0
+        force[i, c] = sf
+        torque[i, c] = st
+
+
+@njit(cache=True)
+def sum_walls(wall_buf, wall_out):
+    """The walls' and bodies' loads: the chunk buffers summed in chunk order."""
     wall_out[:] = 0.0
-    for t in range(nt):
+    for t in range(wall_buf.shape[0]):
         wall_out += wall_buf[t]
+
+
+@njit(cache=True, parallel=True)
+def reduce_buffers(f_buf, t_buf, wall_buf, ext_force, force, torque, wall_out):
+    """Sum the per-thread buffers (:func:`sum_chunks`, :func:`sum_walls`) into ``force``,
+    ``torque``, ``wall_out``; ``ext_force`` (N, 3) [N] is added to the spheres' forces. (The run
+    loop does the same sum fused with its half-kick, ``integrator._reduce_kick_check``.)"""
+    for i in prange(force.shape[0]):
+        sum_chunks(f_buf, t_buf, ext_force, force, torque, i)
+    sum_walls(wall_buf, wall_out)
 
 
 def allocate_buffers(n_particles, n_walls, n_chunks):

@@ -26,7 +26,7 @@ import numpy as np
 
 from ._numba import FASTMATH, njit, prange
 from .bonds import map_bonds
-from .forces import compute_forces
+from .forces import compute_forces, sum_chunks, sum_walls
 from .neighbors import build_pair_list, build_wall_list
 
 STATUS_OK = 0
@@ -131,23 +131,13 @@ def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inert
 @njit(cache=True, parallel=True)  # no fast-math: LLVM folded isfinite() away under reassoc
 def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force, torque,
                        inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad):
-    """Sum the per-chunk force buffers (fixed order), second half-kick, optional background
+    """Sum the per-chunk force buffers (:func:`~tiresnow.dem.forces.sum_chunks`), second half-kick, optional background
     damping, and the health check (``bad[i]`` = status code). Returns the number of bad spheres."""
     half = 0.5 * dt
     v2max = v_max * v_max
-    nt = f_buf.shape[0]
     nbad = 0
     for i in prange(pos.shape[0]):
-        for c in range(3):
-            sf = ext_force[i, c]
-            st = 0.0
-            for t in range(nt):
-                sf += f_buf[t, i, c]
-                st += t_buf[t, i, c]
-                f_buf[t, i, c] = 0.0
-                t_buf[t, i, c] = 0.0
-            force[i, c] = sf
-            torque[i, c] = st
+        sum_chunks(f_buf, t_buf, ext_force, force, torque, i)
         im = inv_mass[i]
         if im > 0.0:
             for c in range(3):
@@ -233,9 +223,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                                              rolling_model, eta_r, dt, f_buf, t_buf, wall_buf)
         nbad = _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force,
                                   torque, inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad)
-        wall_out[:] = 0.0
-        for chunk in range(wall_buf.shape[0]):
-            wall_out += wall_buf[chunk]
+        sum_walls(wall_buf, wall_out)
         _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
                           b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
         _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)

@@ -14,7 +14,9 @@ The state lives in flat numpy arrays (SI units) that the compiled kernels update
 ``fixed``              (N,)       True for spheres held in place (zero inverse mass)
 =====================  =========  ==========================================================
 
-The run loop (:meth:`Simulation.run`) advances in compiled chunks between observer calls.
+The run loop (:meth:`Simulation.run`) advances in compiled chunks between the calls of updaters
+(callables that change the state between steps, :meth:`Simulation.add_updater`, e.g. pressure
+sintering, :mod:`tiresnow.dem.sintering`) and observers (callables that only read it).
 An observer is any callable ``f(sim)`` registered with :meth:`Simulation.add_observer` to be
 called every ``every`` steps; the engine knows no file format (probes, progress lines and
 recorders live with their users, see :mod:`tiresnow.dem.observers`).
@@ -29,12 +31,14 @@ import numba
 import numpy as np
 
 from . import integrator as _int
+from . import timestep as _ts
 from .bodies import RigidBody
-from .bonds import N_PAR, BondModel, bond_critical_timestep, find_bond_pairs, make_bonds, map_bonds, pressed_pairs
+from .bonds import N_PAR, BondModel, find_bond_pairs, make_bonds, map_bonds
 from .contact import ROLLING_MODELS
 from .forces import allocate_buffers, compute_forces, reduce_buffers
-from .materials import Material, contact_table, rayleigh_timestep
+from .materials import Material, contact_table
 from .neighbors import build_pair_list, build_wall_list, empty_lists, pad_start
+from .sintering import PressureSintering
 
 __all__ = ["Simulation", "HealthError", "BodyView"]
 
@@ -127,6 +131,7 @@ class Simulation:
         self.bonds_sintered_total = 0
         self.sintering = None   # (BondModel, min_pressure) once enable_pressure_sintering is called
         self._observers = []
+        self._updaters = []
         self._run_end = None
 
         self.positions = np.zeros((0, 3))
@@ -281,64 +286,56 @@ class Simulation:
                 self._dt = None
             raise
 
-        def sinter(s):
-            pairs = pressed_pairs(s.positions, s.radii, s.materials_index, s.table.e_eff, s._lists[0], s._lists[1],
-                                  min_pressure, s.bonds_ij, s.bonds_broken)
-            if len(pairs):
-                # within the bound checked above; the new bonds act from the next force evaluation
-                # (the loads of this step stay valid: re-evaluating them would advance every
-                # contact's history a second time within one step)
-                s._append_bonds(model, pairs, check=False, invalidate=False)
-                s.bonds_sintered_total += len(pairs)
-
-        self.add_observer(sinter, every=max(1, int(round(every_s / dt))))
+        self.add_updater(PressureSintering(model, min_pressure), every=max(1, int(round(every_s / dt))))
 
     def add_observer(self, callback, every):
-        """Call ``callback(sim)`` every ``every`` steps (> 0) during :meth:`run`."""
+        """Call ``callback(sim)`` every ``every`` steps (> 0) during :meth:`run`. An observer only
+        reads the state (a probe, a recorder, a progress line); one that changes it is an updater."""
         every = int(every)
         if every < 1:
             raise ValueError(f"every: must be >= 1 step, got {every}")
         self._observers.append([callback, every, self.step_count + every])
         return callback
 
+    def add_updater(self, callback, every):
+        """Call ``callback(sim)`` every ``every`` steps (> 0) during :meth:`run`, before the
+        observers due at the same step: a callable that changes the state between steps (adds
+        bonds, e.g. :class:`~tiresnow.dem.sintering.PressureSintering`)."""
+        every = int(every)
+        if every < 1:
+            raise ValueError(f"every: must be >= 1 step, got {every}")
+        self._updaters.append([callback, every, self.step_count + every])
+        return callback
+
     def remove_observer(self, callback):
         self._observers = [o for o in self._observers if o[0] is not callback]
 
+    def _schedule(self):
+        """Updaters then observers, in registration order: the run loop's call list."""
+        return self._updaters + self._observers
+
     # ------------------------------------------------------------------ time step
     def rayleigh_timestep(self):
-        """Smallest Rayleigh time step over the spheres [s] (see ``rayleigh_timestep``)."""
-        if len(self.radii) == 0:
-            raise ValueError("rayleigh_timestep: no spheres")
-        return min(rayleigh_timestep(r, self.materials[m])
-                   for r, m in {(float(r), int(m)) for r, m in zip(self.radii, self.materials_index)})
+        """Smallest Rayleigh time step over the spheres [s] (:mod:`tiresnow.dem.timestep`)."""
+        return _ts.smallest_rayleigh_timestep(self.radii, self.materials_index, self.materials)
 
     def stable_timestep(self):
-        """The largest time step tiresnow accepts [s]:
-
-            dt_max = min(T_R, 1 / omega_bond,max)
-
-        T_R the smallest Rayleigh step (Hertz contacts are stable well past it for the overlaps
-        of a sane run), omega_bond,max the stiffest bond oscillator (velocity Verlet needs
-        omega dt < 2; a factor 2 is kept as margin).
-        """
+        """The largest time step tiresnow accepts [s], min(T_R, 1 / omega_bond,max), counting the
+        bonds pressure sintering may add (:func:`tiresnow.dem.timestep.stable_timestep`)."""
         sinter = None if self.sintering is None else self.sintering[0]
-        return min(self.rayleigh_timestep(),
-                   bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii, sinter))
+        return _ts.stable_timestep(self.rayleigh_timestep(), self.bonds_ij, self.bonds_par, self.masses,
+                                   self.radii, sinter)
 
     def _check_dt(self, dt):
-        limit = self.stable_timestep()
-        if dt > limit:
-            raise ValueError(f"dt={dt:.3e} s exceeds the stable limit {limit:.3e} s "
-                             f"(min of the Rayleigh step {self.rayleigh_timestep():.3e} s and the bond limit"
-                             f"{', with room for pressure-sintered bonds' if self.sintering else ''})")
+        _ts.check_timestep(dt, self.stable_timestep(), self.rayleigh_timestep(), self.sintering is not None)
 
     @property
     def dt(self):
-        """Time step [s] (resolved at the first run when not given)."""
+        """Time step [s] (resolved at the first run when not given; :mod:`tiresnow.dem.timestep`)."""
         if self._dt is None:
-            bond = bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii)
             self._dt = (self._dt_user if self._dt_user is not None
-                        else min(self.dt_fraction * self.rayleigh_timestep(), 0.5 * bond))
+                        else _ts.default_timestep(self.rayleigh_timestep(), self.dt_fraction, self.bonds_ij,
+                                                  self.bonds_par, self.masses, self.radii))
             self._check_dt(self._dt)
         return self._dt
 
@@ -518,11 +515,11 @@ class Simulation:
         bad = np.zeros(len(self.radii), dtype=np.int64)
         f_buf, t_buf, w_buf = self._buffers()
         while self.step_count < target:
-            chunk_end = min([target] + [o[2] for o in self._observers])
+            chunk_end = min([target] + [o[2] for o in self._schedule()])
             n = chunk_end - self.step_count
             if n > 0:
                 self._advance(n, dt, damp, inv_mass, inv_inertia, disp2, bad, f_buf, t_buf, w_buf)
-            for obs in self._observers:
+            for obs in self._schedule():
                 if obs[2] <= self.step_count:
                     obs[2] = self.step_count + obs[1]
                     obs[0](self)
