@@ -163,7 +163,10 @@ def _duration(cfg):
 
 
 def _label(load_N, slip, repeat, progress):
-    return f"tire Fz={load_N:g} N s={slip:g} rep={repeat}" if progress else None
+    """The progress line's label (None: no progress line); ``slip`` None: the shared drop."""
+    if not progress:
+        return None
+    return f"tire Fz={load_N:g} N {'drop' if slip is None else f's={slip:g}'} rep={repeat}"
 
 
 def drop_meta(cfg, bed, load_N, repeat, rigid_bed=False, symmetric=None):
@@ -235,7 +238,7 @@ def drop_tire(cfg, bed, load_N, repeat, path, progress=True, rigid_bed=False, sy
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     probe, every = attach_probe(sim, quiet, path.parent, quantities, duration_s=_duration(cfg), body=tire,
-                                body_name="tire", color=(40, 40, 40), label=_label(load_N, "drop", repeat, progress))
+                                body_name="tire", color=(40, 40, 40), label=_label(load_N, None, repeat, progress))
     rec = cfg["recording"]
     if rec["enabled"]:
         probe.recorder = _CaptureRecorder(max(rec["frame_interval_s"], _duration(cfg) / 100.0),
