@@ -18,8 +18,8 @@ from conftest import plate_summaries, plate_timeseries, shear_runs, tire_summari
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEFILE = ROOT / "Snakefile"
-DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_run", "pack_tire_control_bed",
-             "tire_control_run", "pack_shear_bed", "shear_run"}
+DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_drop", "tire_run",
+             "pack_tire_control_bed", "tire_control_run", "pack_shear_bed", "shear_run"}
 
 
 def snakemake(*args, cwd=ROOT, check=True):
@@ -50,6 +50,7 @@ def test_dry_run_default_config_is_the_papers_design():
     assert counts["plate_run"] == 3 * 5 * 3 + 3 * 5 + 1
     assert counts["pack_tire_bed"] == 15 and counts["pack_plate_bed"] == 5
     assert counts["pack_tire_control_bed"] == 1 and counts["tire_control_run"] == 1
+    assert counts["tire_drop"] == 3 * 15  # one drop per (load, repeat), shared by the five slips
     assert counts["warmup"] == 1
 
 

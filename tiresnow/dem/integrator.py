@@ -14,8 +14,8 @@ half step and at the full step) or free: integrated under the summed contact for
 load table (and its weight, if it has gravity). Free rotations use a world-frame diagonal inertia,
 exact for spin about a symmetry axis (the only free rotation the rigs use).
 
-Health: after every step each particle is checked for NaN/inf, speed above ``v_max`` and
-position outside the domain box; the first offence stops the run with a status code
+Health: after every step each particle is checked for NaN/inf, position outside the domain box
+and speed above ``v_max`` (in that order); the first offence stops the run with a status code
 (``STATUS_*``) and the particle's index, which :class:`~tiresnow.dem.simulation.Simulation`
 turns into a :class:`~tiresnow.dem.simulation.HealthError`.
 """
@@ -25,7 +25,8 @@ import math
 import numpy as np
 
 from ._numba import FASTMATH, njit, prange
-from .forces import compute_forces
+from .bonds import map_bonds
+from .forces import compute_forces, sum_chunks, sum_walls
 from .neighbors import build_pair_list, build_wall_list
 
 STATUS_OK = 0
@@ -130,23 +131,13 @@ def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inert
 @njit(cache=True, parallel=True)  # no fast-math: LLVM folded isfinite() away under reassoc
 def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force, torque,
                        inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad):
-    """Sum the per-chunk force buffers (fixed order), second half-kick, optional background
+    """Sum the per-chunk force buffers (:func:`~tiresnow.dem.forces.sum_chunks`), second half-kick, optional background
     damping, and the health check (``bad[i]`` = status code). Returns the number of bad spheres."""
     half = 0.5 * dt
     v2max = v_max * v_max
-    nt = f_buf.shape[0]
     nbad = 0
     for i in prange(pos.shape[0]):
-        for c in range(3):
-            sf = ext_force[i, c]
-            st = 0.0
-            for t in range(nt):
-                sf += f_buf[t, i, c]
-                st += t_buf[t, i, c]
-                f_buf[t, i, c] = 0.0
-                t_buf[t, i, c] = 0.0
-            force[i, c] = sf
-            torque[i, c] = st
+        sum_chunks(f_buf, t_buf, ext_force, force, torque, i)
         im = inv_mass[i]
         if im > 0.0:
             for c in range(3):
@@ -159,11 +150,11 @@ def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, o
         code = 0
         if not (math.isfinite(v2) and math.isfinite(x + y + z)):
             code = STATUS_NONFINITE
-        elif v2 > v2max:
-            code = STATUS_SPEED
         elif (x < domain_lo[0] or x > domain_hi[0] or y < domain_lo[1] or y > domain_hi[1]
               or z < domain_lo[2] or z > domain_hi[2]):
-            code = STATUS_DOMAIN
+            code = STATUS_DOMAIN  # before the speed: an escape through a wall also flings it
+        elif v2 > v2max:
+            code = STATUS_SPEED
         bad[i] = code
         if code != 0:
             nbad += 1
@@ -190,7 +181,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
             p_point, p_normal, p_mat,
             b_pos, b_rot, b_axis, b_vel, b_omega, b_geom, b_mat, b_inv_mass, b_inv_inertia, b_free,
             b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, b_pos_build, b_axis_build,
-            bonds_ij, bonds_par, bonds_state, bonds_broken,
+            bonds_ij, bonds_par, bonds_state, bonds_broken, pair_bond, orphans,
             e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
             f_buf, t_buf, wall_buf, wall_out, ext_force,
             domain_lo, domain_hi, v_max, counters):
@@ -198,7 +189,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
 
     ``force, torque, wall_out`` must hold the loads at ``t0`` on entry and hold those at the
     end time on return. Returns the (possibly rebuilt) lists ``(start, nbr, hist, rhist,
-    wstart, wid, whist, wrhist)``. ``counters`` (int64, 5): rebuilds, bonds broken, status,
+    wstart, wid, whist, wrhist)`` and the bonds' places in them ``(pair_bond, orphans)``. ``counters`` (int64, 5): rebuilds, bonds broken, status,
     offending particle, steps completed.
     """
     half = 0.5 * dt
@@ -218,6 +209,7 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
             wstart, wid, whist, wrhist = build_wall_list(pos, radius, skin, body_skin, rolling, p_point,
                                                          p_normal, b_pos, b_axis, b_geom,
                                                          wstart, wid, whist, wrhist)
+            pair_bond, orphans = map_bonds(start, nbr, bonds_ij, bonds_broken)
             pos_build[:] = pos
             b_pos_build[:] = b_pos
             b_axis_build[:] = b_axis
@@ -226,14 +218,12 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                                              start, nbr, hist, rhist, wstart, wid, whist, wrhist,
                                              p_point, p_normal, p_mat,
                                              b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
-                                             bonds_ij, bonds_par, bonds_state, bonds_broken,
+                                             bonds_ij, bonds_par, bonds_state, bonds_broken, pair_bond, orphans,
                                              e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
                                              rolling_model, eta_r, dt, f_buf, t_buf, wall_buf)
         nbad = _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force,
                                   torque, inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad)
-        wall_out[:] = 0.0
-        for chunk in range(wall_buf.shape[0]):
-            wall_out += wall_buf[chunk]
+        sum_walls(wall_buf, wall_out)
         _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
                           b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
         _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)
@@ -245,4 +235,4 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                     counters[C_INDEX] = i
                     break
             break
-    return start, nbr, hist, rhist, wstart, wid, whist, wrhist
+    return start, nbr, hist, rhist, wstart, wid, whist, wrhist, pair_bond, orphans

@@ -14,7 +14,9 @@ The state lives in flat numpy arrays (SI units) that the compiled kernels update
 ``fixed``              (N,)       True for spheres held in place (zero inverse mass)
 =====================  =========  ==========================================================
 
-The run loop (:meth:`Simulation.run`) advances in compiled chunks between observer calls.
+The run loop (:meth:`Simulation.run`) advances in compiled chunks between the calls of updaters
+(callables that change the state between steps, :meth:`Simulation.add_updater`, e.g. pressure
+sintering, :mod:`tiresnow.dem.sintering`) and observers (callables that only read it).
 An observer is any callable ``f(sim)`` registered with :meth:`Simulation.add_observer` to be
 called every ``every`` steps; the engine knows no file format (probes, progress lines and
 recorders live with their users, see :mod:`tiresnow.dem.observers`).
@@ -29,12 +31,14 @@ import numba
 import numpy as np
 
 from . import integrator as _int
+from . import timestep as _ts
 from .bodies import RigidBody
-from .bonds import N_PAR, BondModel, bond_critical_timestep, find_bond_pairs, make_bonds, pressed_pairs
+from .bonds import N_PAR, BondModel, find_bond_pairs, make_bonds, map_bonds
 from .contact import ROLLING_MODELS
 from .forces import allocate_buffers, compute_forces, reduce_buffers
-from .materials import Material, contact_table, rayleigh_timestep
+from .materials import Material, contact_table
 from .neighbors import build_pair_list, build_wall_list, empty_lists, pad_start
+from .sintering import PressureSintering
 
 __all__ = ["Simulation", "HealthError", "BodyView"]
 
@@ -73,8 +77,11 @@ class Simulation:
         interactions: pair overrides ``{(i, j): {"friction": ..., ...}}`` (see ``contact_table``).
         skin: Verlet skin [m]; default 0.2 of the largest radius.
         body_skin: skin for rigid-body contacts [m]; default max(skin, largest radius).
-        domain: ``(lo, hi)`` box [m]; a particle leaving it stops the run. Default: the box of the
-            particles at the first run, enlarged by its own size plus 10 radii on every side.
+        domain: ``(lo, hi)`` box [m]; a particle leaving it stops the run. Default (resolved at the
+            first run, :meth:`default_domain`): bounded only where an axis-aligned plane bounds the
+            particles, 10 radii behind it (a centre that far behind a wall passed through it);
+            unbounded (+-inf) in every other direction, so a sphere rolling or flying freely is
+            never stopped by a box it did not know about.
         v_max: speed above which a particle is reported as runaway [m/s].
         background_damping: viscous damping rate c [1/s] on all sphere velocities,
             v <- v exp(-c dt) each step; 0 (default) for physics, > 0 only to settle a bed faster.
@@ -124,6 +131,7 @@ class Simulation:
         self.bonds_sintered_total = 0
         self.sintering = None   # (BondModel, min_pressure) once enable_pressure_sintering is called
         self._observers = []
+        self._updaters = []
         self._run_end = None
 
         self.positions = np.zeros((0, 3))
@@ -151,6 +159,7 @@ class Simulation:
         self.bonds_broken = np.zeros(0, dtype=np.uint8)
 
         self._lists = None      # (start, nbr, hist, rhist, wstart, wid, whist, wrhist)
+        self._bond_map = (np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int64))  # (pair_bond, orphans)
         self._needs_rebuild = True
         self._forces_valid = False
 
@@ -235,7 +244,7 @@ class Simulation:
         self.bond_model = model
         return self._append_bonds(model, pairs)
 
-    def _append_bonds(self, model, pairs, check=True):
+    def _append_bonds(self, model, pairs, check=True, invalidate=True):
         ij, par, state, broken = make_bonds(pairs, self.positions, self.radii, *self._inv(), model)
         self.bonds_ij = np.concatenate([self.bonds_ij, ij])
         self.bonds_par = np.concatenate([self.bonds_par, par])
@@ -243,7 +252,9 @@ class Simulation:
         self.bonds_broken = np.concatenate([self.bonds_broken, broken])
         if check and self._dt is not None:
             self._check_dt(self._dt)
-        self._forces_valid = False
+        self._map_bonds()
+        if invalidate:
+            self._forces_valid = False
         return len(ij)
 
     def enable_pressure_sintering(self, model: BondModel, min_pressure, every_s):
@@ -275,61 +286,56 @@ class Simulation:
                 self._dt = None
             raise
 
-        def sinter(s):
-            pairs = pressed_pairs(s.positions, s.radii, s.materials_index, s.table.e_eff, s._lists[0], s._lists[1],
-                                  min_pressure, s.bonds_ij, s.bonds_broken)
-            if len(pairs):
-                s._append_bonds(model, pairs, check=False)  # within the bound checked above
-                s.bonds_sintered_total += len(pairs)
-
-        self.add_observer(sinter, every=max(1, int(round(every_s / dt))))
+        self.add_updater(PressureSintering(model, min_pressure), every=max(1, int(round(every_s / dt))))
 
     def add_observer(self, callback, every):
-        """Call ``callback(sim)`` every ``every`` steps (> 0) during :meth:`run`."""
+        """Call ``callback(sim)`` every ``every`` steps (> 0) during :meth:`run`. An observer only
+        reads the state (a probe, a recorder, a progress line); one that changes it is an updater."""
         every = int(every)
         if every < 1:
             raise ValueError(f"every: must be >= 1 step, got {every}")
         self._observers.append([callback, every, self.step_count + every])
         return callback
 
+    def add_updater(self, callback, every):
+        """Call ``callback(sim)`` every ``every`` steps (> 0) during :meth:`run`, before the
+        observers due at the same step: a callable that changes the state between steps (adds
+        bonds, e.g. :class:`~tiresnow.dem.sintering.PressureSintering`)."""
+        every = int(every)
+        if every < 1:
+            raise ValueError(f"every: must be >= 1 step, got {every}")
+        self._updaters.append([callback, every, self.step_count + every])
+        return callback
+
     def remove_observer(self, callback):
         self._observers = [o for o in self._observers if o[0] is not callback]
 
+    def _schedule(self):
+        """Updaters then observers, in registration order: the run loop's call list."""
+        return self._updaters + self._observers
+
     # ------------------------------------------------------------------ time step
     def rayleigh_timestep(self):
-        """Smallest Rayleigh time step over the spheres [s] (see ``rayleigh_timestep``)."""
-        if len(self.radii) == 0:
-            raise ValueError("rayleigh_timestep: no spheres")
-        return min(rayleigh_timestep(r, self.materials[m])
-                   for r, m in {(float(r), int(m)) for r, m in zip(self.radii, self.materials_index)})
+        """Smallest Rayleigh time step over the spheres [s] (:mod:`tiresnow.dem.timestep`)."""
+        return _ts.smallest_rayleigh_timestep(self.radii, self.materials_index, self.materials)
 
     def stable_timestep(self):
-        """The largest time step tiresnow accepts [s]:
-
-            dt_max = min(T_R, 1 / omega_bond,max)
-
-        T_R the smallest Rayleigh step (Hertz contacts are stable well past it for the overlaps
-        of a sane run), omega_bond,max the stiffest bond oscillator (velocity Verlet needs
-        omega dt < 2; a factor 2 is kept as margin).
-        """
+        """The largest time step tiresnow accepts [s], min(T_R, 1 / omega_bond,max), counting the
+        bonds pressure sintering may add (:func:`tiresnow.dem.timestep.stable_timestep`)."""
         sinter = None if self.sintering is None else self.sintering[0]
-        return min(self.rayleigh_timestep(),
-                   bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii, sinter))
+        return _ts.stable_timestep(self.rayleigh_timestep(), self.bonds_ij, self.bonds_par, self.masses,
+                                   self.radii, sinter)
 
     def _check_dt(self, dt):
-        limit = self.stable_timestep()
-        if dt > limit:
-            raise ValueError(f"dt={dt:.3e} s exceeds the stable limit {limit:.3e} s "
-                             f"(min of the Rayleigh step {self.rayleigh_timestep():.3e} s and the bond limit"
-                             f"{', with room for pressure-sintered bonds' if self.sintering else ''})")
+        _ts.check_timestep(dt, self.stable_timestep(), self.rayleigh_timestep(), self.sintering is not None)
 
     @property
     def dt(self):
-        """Time step [s] (resolved at the first run when not given)."""
+        """Time step [s] (resolved at the first run when not given; :mod:`tiresnow.dem.timestep`)."""
         if self._dt is None:
-            bond = bond_critical_timestep(self.bonds_ij, self.bonds_par, self.masses, self.radii)
             self._dt = (self._dt_user if self._dt_user is not None
-                        else min(self.dt_fraction * self.rayleigh_timestep(), 0.5 * bond))
+                        else _ts.default_timestep(self.rayleigh_timestep(), self.dt_fraction, self.bonds_ij,
+                                                  self.bonds_par, self.masses, self.radii))
             self._check_dt(self._dt)
         return self._dt
 
@@ -413,11 +419,19 @@ class Simulation:
         wlists = build_wall_list(self.positions, self.radii, self.skin, self.body_skin, rolling,
                                  self._p_point, self._p_normal, b["pos"], b["axis"], b["geom"], *old[4:])
         self._lists = (start, nbr, hist, rhist) + tuple(wlists)
+        self._map_bonds()
         self._pos_build = self.positions.copy()
         b["pos_build"] = b["pos"].copy()
         b["axis_build"] = b["axis"].copy()
         self._needs_rebuild = False
         self.n_rebuilds += 1
+
+    def _map_bonds(self):
+        """Place the bonds in the pair list (:func:`~tiresnow.dem.bonds.map_bonds`)."""
+        if self._lists is None:
+            self._bond_map = (np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int64))
+        else:
+            self._bond_map = map_bonds(self._lists[0], self._lists[1], self.bonds_ij, self.bonds_broken)
 
     def _buffers(self):
         nw = len(self._p_mat) + len(self.bodies)
@@ -447,18 +461,37 @@ class Simulation:
             self.positions, self.velocities, self.angular_velocities, self.radii, self.masses, inv_mass,
             inv_inertia, self.materials_index, *self._lists, self._p_point, self._p_normal, self._p_mat,
             b["pos"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"],
-            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
+            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken, *self._bond_map,
             *self._table_args(), ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.dt,
             f_buf, t_buf, w_buf)
         reduce_buffers(f_buf, t_buf, w_buf, self.external_forces, self.forces, self.torques, self.wall_loads)
         self._forces_valid = True
 
     # ------------------------------------------------------------------ running
+    def default_domain(self):
+        """The default health-check box ``(lo, hi)`` [m]: on each axis side faced by a plane whose
+        normal is that axis (a floor, a side wall), the plane's coordinate minus 10 of the largest
+        radii (or the particles' own extent minus as much, if some already lie beyond it); +-inf
+        where no such plane bounds the particles. Inclined planes and bodies bound nothing (a
+        body moves; an inclined plane bounds no axis)."""
+        pad = 10.0 * float(self.radii.max())
+        lo = np.full(3, -np.inf)
+        hi = np.full(3, np.inf)
+        pmin, pmax = self.positions.min(axis=0), self.positions.max(axis=0)
+        for point, normal in zip(self._p_point, self._p_normal):
+            axis = np.flatnonzero(np.abs(normal) > 1.0 - 1e-12)
+            if len(axis) != 1:
+                continue
+            c = int(axis[0])
+            if normal[c] > 0:   # the domain is on the +c side of the plane
+                lo[c] = max(lo[c], min(point[c], pmin[c]) - pad)
+            else:
+                hi[c] = min(hi[c], max(point[c], pmax[c]) + pad)
+        return lo, hi
+
     def _resolve_domain(self):
         if self.domain is None:
-            lo, hi = self.positions.min(axis=0), self.positions.max(axis=0)
-            pad = (hi - lo) + 10.0 * self.radii.max()
-            self.domain = (lo - pad, hi + pad)
+            self.domain = self.default_domain()
 
     def run(self, duration):
         """Advance the simulation by ``duration`` seconds (rounded to whole steps)."""
@@ -482,11 +515,11 @@ class Simulation:
         bad = np.zeros(len(self.radii), dtype=np.int64)
         f_buf, t_buf, w_buf = self._buffers()
         while self.step_count < target:
-            chunk_end = min([target] + [o[2] for o in self._observers])
+            chunk_end = min([target] + [o[2] for o in self._schedule()])
             n = chunk_end - self.step_count
             if n > 0:
                 self._advance(n, dt, damp, inv_mass, inv_inertia, disp2, bad, f_buf, t_buf, w_buf)
-            for obs in self._observers:
+            for obs in self._schedule():
                 if obs[2] <= self.step_count:
                     obs[2] = self.step_count + obs[1]
                     obs[0](self)
@@ -505,10 +538,11 @@ class Simulation:
             b["pos"], b["rot"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"], b["inv_mass"],
             b["inv_inertia"], b["free"], b["gravity"], b["damping"], b["vt_t"], b["vt_v"], b["vt_n"],
             b["ld_t"], b["ld_v"], b["ld_n"], b["pos_build"], b["axis_build"],
-            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken,
+            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken, *self._bond_map,
             *self._table_args(), f_buf, t_buf, w_buf, self.wall_loads, self.external_forces,
             self.domain[0], self.domain[1], self.v_max, counters)
-        self._lists = lists
+        self._lists = lists[:8]
+        self._bond_map = lists[8:]
         done = int(counters[_int.C_STEPS])
         self.step_count += done
         self.time += done * dt
@@ -555,7 +589,7 @@ class Simulation:
         arrays = [self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
                   self.radii, self.masses, self.materials_index, self.fixed, self.bonds_ij,
                   self.bonds_par, self.bonds_state, self.bonds_broken, getattr(self, "_pos_build", np.zeros(0))]
-        arrays += list(self._lists or ()) + list(getattr(self, "_bufs", ()))
+        arrays += list(self._lists or ()) + list(getattr(self, "_bufs", ())) + list(getattr(self, "_bond_map", ()))
         return int(sum(a.nbytes for a in arrays)) + 2 * 8 * 4 * self.n_particles  # + run scratch (disp2, bad, inv)
 
 
