@@ -18,7 +18,7 @@ rule plate_run:
         mem_mb=RES["dem_mem_mb"],
         runtime=RES["plate_runtime_min"],
     params:
-        cfg=rig_config("plate"),
+        cfg=plate_rig_config,
         radius_m=lambda w: design_value("plate_test.radii_m", w.radius),
         load_N=lambda w: design_value("plate_test.loads_N", w.load),
     conda:

@@ -98,6 +98,8 @@ def tire_control_summaries(wildcards=None):
 
 BEKKER_PROTOCOL = f"{RDIR}/calibration/bekker.json"
 BEKKER_USED = BEKKER_PROTOCOL if config["models"]["bekker_bed"] == "standard" else f"{RDIR}/calibration/bekker_tiredepth.json"
+# the plate bed whose runs end with the unload step (Wong's k_u): the one the models' Bekker law comes from
+UNLOAD_BED = "standard" if config["models"]["bekker_bed"] == "standard" else "tiredepth"
 
 
 def bekker_outputs():
@@ -171,6 +173,14 @@ RIG_SECTIONS = {
 def rig_config(kind):
     cfg = {k: config[k] for k in RIG_SECTIONS[kind]}
     cfg["dem"] = {k: v for k, v in config["dem"].items() if k != "threads"}
+    return cfg
+
+
+def plate_rig_config(wildcards):
+    """The plate rig's config for one run: the unload step only on UNLOAD_BED, where it is read."""
+    cfg = rig_config("plate")
+    unload = dict(cfg["plate_test"]["unload"], enabled=cfg["plate_test"]["unload"]["enabled"] and wildcards.bed == UNLOAD_BED)
+    cfg["plate_test"] = dict(cfg["plate_test"], unload=unload)
     return cfg
 
 

@@ -76,7 +76,8 @@ rule fit_shear:
 
 
 rule fit_unloading:
-    """Wong's unloading modulus k_u from the plates' unload steps (standard bed, at rest)."""
+    """Wong's unloading modulus k_u from the plates' unload steps (on UNLOAD_BED: the bed the models'
+    Bekker law comes from, at rest)."""
     input:
         table=f"{RDIR}/calibration/plate_runs.csv",
     output:
@@ -90,6 +91,7 @@ rule fit_unloading:
         mem_mb=RES["analysis_mem_mb"],
     params:
         confidence=config["analysis"]["confidence"],
+        bed=UNLOAD_BED,
     conda:
         ENV
     script:
