@@ -19,7 +19,11 @@ BOX = {"box_length_m": 0.14, "box_width_m": 0.14, "box_height_m": 0.084, "load_r
 
 def cohesionless_config(**shear):
     return load_config(overrides={
-        "snow": {"particle_radius_m": 0.007, "cohesion_energy_density_J_m3": 0.0, "bonds": {"enabled": False},
+        # the paper's 100 MPa grains: sigma/E <= 6e-4, the rigid-grain limit in which Coulomb's constant
+        # friction angle holds (with the default 10 MPa grains the 60 kPa box's stress ratio is 18 % below
+        # the 20 kPa one's: soft grains squash instead of dilating; measured)
+        "snow": {"particle_radius_m": 0.007, "young_modulus_Pa": 1.0e8, "cohesion_energy_density_J_m3": 0.0,
+                 "bonds": {"enabled": False},
                  "pressure_sintering": {"pressure_Pa": 0.0}},
         "shear_test": {**BOX, **shear}, "recording": {"enabled": False}})
 

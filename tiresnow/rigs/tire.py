@@ -315,6 +315,8 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     r, b = tire_geometry(cfg)
     surface = bed.surface_height
     grain = cfg["snow"]["particle_radius_m"]
+    y0 = sim.body(tire).position[1]  # the tire's mid-plane (its y is prescribed: fixed)
+    track = 0.5 * b - t["shoulder_radius_m"]  # the flat tread's half-width: the rut's floor, not its edges
     duration = _duration(cfg)
     quantities, low = _quantities(cfg, bed, sim, tire, share)
     probe, _ = attach_probe(sim, cfg, out_dir, quantities, duration_s=duration, body=tire, body_name="tire",
