@@ -19,7 +19,8 @@ def main(snakemake):
         p = snakemake.params
         bed = load_bed(snakemake.input.bed)
         out_dir = Path(snakemake.output.summary).parent
-        s = run_tire_test(cfg, bed, p.load_N, p.slip, p.repeat, out_dir, progress=True, drop=getattr(snakemake.input, "drop", None))  # tire_control_run drops itself
+        drop = getattr(snakemake.input, "drop", None)  # tire_control_run has none: it drops itself
+        s = run_tire_test(cfg, bed, p.load_N, p.slip, p.repeat, out_dir, progress=True, drop=drop)
         log.info("tire Fz = %g N, s = %g, repeat %d: sinkage %.2f mm, mu_eq %.3f, steady %s, %.0f s wall",
                  p.load_N, p.slip, p.repeat, 1e3 * s["sinkage_m"], s["mu_eq"], s["steady"], s["wall_time_s"])
         missing = [f for f in snakemake.output if not Path(f).is_file()]
