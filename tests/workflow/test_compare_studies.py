@@ -67,3 +67,28 @@ def test_a_changed_series_a_missing_run_or_a_changed_bed_is_a_difference(pair, c
         (b / "beds" / "tire_rep0.json").write_text(json.dumps({"seed": 101, "n_particles": 10, "wall_time_s": 3.0}))
     assert compare_studies.main([str(a), str(b)]) == 1
     assert capsys.readouterr().err.startswith("FAIL")
+
+
+def test_subset_compares_only_the_runs_the_second_study_made(pair, capsys):
+    a, b = pair
+    shutil.rmtree(b / "plate")
+    assert compare_studies.main(["--subset", str(a), str(b)]) == 0
+    assert "1 DEM runs" in capsys.readouterr().out
+    f = b / "tire/load3000N_slip0.05_rep0/summary.json"
+    s = json.loads(f.read_text())
+    s["sinkage_m"] = math.nextafter(s["sinkage_m"], 1.0)
+    f.write_text(json.dumps(s))
+    assert compare_studies.main(["--subset", str(a), str(b)]) == 1
+    assert "sinkage_m" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("change", ["empty", "extra_run"])
+def test_subset_refuses_an_empty_study_or_a_run_the_first_one_lacks(pair, change, capsys):
+    a, b = pair
+    if change == "empty":
+        shutil.rmtree(b / "plate")
+        shutil.rmtree(b / "tire")
+    else:
+        shutil.copytree(b / "tire/load3000N_slip0.05_rep0", b / "tire/load5000N_slip0.05_rep0")
+    assert compare_studies.main(["--subset", str(a), str(b)]) == 1
+    assert capsys.readouterr().err.startswith("FAIL")
