@@ -1,13 +1,13 @@
 """Rig measurements on synthetic beds and signals with known answers: λ at fixed stations, the
-steady-state drift bound, the plate's sinkage zero."""
+steady-state drift bound, the plate's sinkage zero, the bulk density under a track or a plate."""
 
 import math
 
 import numpy as np
 import pytest
 
-from tiresnow.rigs.measure import (detect_steady, plate_first_contact, rut_at_stations, rut_height, station_window,
-                                   steady_drift_tolerance, window_drift)
+from tiresnow.rigs.measure import (detect_steady, plate_density, plate_first_contact, rut_at_stations, rut_height,
+                                   station_window, steady_drift_tolerance, track_density, window_drift)
 
 R = 0.3  # tire radius [m]
 G = 0.005  # grain radius [m]
@@ -89,3 +89,49 @@ def test_plate_zero_is_where_a_flat_plate_first_touches():
     assert plate_first_contact(pos, radii, (0.3, 0.3), 0.1) == pytest.approx(SURFACE + 0.003)
     assert plate_first_contact(pos, radii, (0.3, 0.3), 0.4) == pytest.approx(SURFACE + 0.01)
     assert math.isnan(plate_first_contact(pos, radii, (5.0, 5.0), 0.1))
+
+
+def _cubic_lattice(nx, ny, nz, r, rho_s=917.0):
+    """Spheres of radius r on a simple cubic lattice of spacing 2r resting on z = 0, y centred on 0:
+    bulk density exactly pi/6 rho_s in any column of whole cells, floor to the top grains' tops."""
+    i, j, k = np.meshgrid(np.arange(nx), np.arange(ny), np.arange(nz), indexing="ij")
+    pos = np.stack([(2 * i.ravel() + 1) * r, (2 * j.ravel() + 1 - ny) * r, (2 * k.ravel() + 1) * r], axis=1)
+    radii = np.full(len(pos), r)
+    return pos, radii, rho_s * 4.0 / 3.0 * math.pi * radii**3
+
+
+def test_the_bulk_density_of_a_cubic_lattice_under_a_track_is_pi_over_six_of_the_grains():
+    r = G
+    pos, radii, m = _cubic_lattice(40, 20, 8, r)
+    # stations 10 cells long, the track 8 cells wide: whole cells, so the count is exact
+    rho, top = track_density(pos, radii, m, 10 * 2 * r, 20 * 2 * r, 4 * 2 * r, 2 * 2 * r)
+    assert top == pytest.approx(8 * 2 * r)
+    assert rho == pytest.approx(917.0 * math.pi / 6.0, rel=1e-12)
+    # every second layer removed along the track (no layer on top): half the mass, the same height
+    keep = ~((np.round(pos[:, 2] / r).astype(int) // 2) % 2 == 0) | (np.abs(pos[:, 1]) > 8 * r)
+    rho_half, _ = track_density(pos[keep], radii[keep], m[keep], 10 * 2 * r, 20 * 2 * r, 4 * 2 * r, 2 * 2 * r)
+    assert rho_half == pytest.approx(0.5 * rho, rel=1e-12)
+    # a half-width bed behind a mirror in the mid-plane holds one half of the track
+    side = pos[:, 1] > 0
+    rho_side, _ = track_density(pos[side], radii[side], m[side], 10 * 2 * r, 20 * 2 * r, 4 * 2 * r, 2 * 2 * r, halves=1)
+    assert rho_side == pytest.approx(rho, rel=1e-12)
+
+
+def test_a_plate_pressing_a_column_in_place_densifies_it_by_its_sinkage_ratio():
+    r = G
+    pos, radii, m = _cubic_lattice(60, 60, 10, r)
+    centre, a = (60 * r, 0.0), 0.1
+    h = 10 * 2 * r
+    rho0 = plate_density(pos, m, centre, a, h)
+    assert rho0 == pytest.approx(917.0 * math.pi / 6.0, rel=0.03)  # a disk cuts cells: ~1 % on 0.1 m / 5 mm
+    # the column under the disk squeezed in place to 75 % of its height (centres follow): same mass
+    z = 0.25 * h
+    squeezed = pos.copy()
+    under = np.hypot(pos[:, 0] - centre[0], pos[:, 1] - centre[1]) < a
+    squeezed[under, 2] *= (h - z) / h
+    rho1 = plate_density(squeezed, m, centre, a, h - z)
+    assert rho1 == pytest.approx(rho0 * h / (h - z), rel=1e-12)
+    # the quarter-domain footprint: a quarter of the mass over a quarter of the area
+    q = (pos[:, 0] >= centre[0]) & (pos[:, 1] >= 0)
+    rho_q = plate_density(pos[q] - (centre[0], 0, 0), m[q], (0.0, 0.0), a, h, area=math.pi * a * a / 4)
+    assert rho_q == pytest.approx(rho0, rel=0.05)

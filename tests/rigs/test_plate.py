@@ -93,3 +93,14 @@ def test_unload_step_rebounds_inside_the_loading_curve(runs, cfg):
         ts = pd.read_csv(d / "timeseries.csv")
         assert ts["load_N"].iloc[-1] == pytest.approx(frac * load)  # the applied-load column follows the unload
     assert runs[(0.07, 1000.0)][0]["unload_sinkage_m"] > runs[(0.07, 500.0)][0]["sinkage_m"]
+
+
+def test_the_snow_under_a_loaded_plate_is_denser_than_the_bed_and_keeps_its_mass(runs, cfg, bed):
+    """Before loading, the column under the disk has the bed's own bulk density (an independent
+    measure: the packed bed's solid fraction); under the load it is denser (the plate compacts,
+    never dilates, what it rests on) and holds at most the mass it had (grains leave a loaded
+    column sideways, none are pulled in). A wrong footprint area, column height or grain mass fails."""
+    for (radius, load), (s, _) in runs.items():
+        assert s["density_before_kg_m3"] == pytest.approx(bed.bulk_density(), rel=0.1), (radius, load)
+        assert s["density_under_plate_kg_m3"] > s["density_before_kg_m3"]
+        assert 0.7 < s["column_mass_retained"] <= 1.02

@@ -57,6 +57,15 @@ def test_lambda_is_read_on_steady_snow_behind_the_drop(run, cfg):
     assert 0.0 <= s["rebound_ratio"] <= 1.0
 
 
+def test_the_track_under_the_tire_is_compacted_and_holds_its_mass(run, bed):
+    """Before the pass the track's column has the packed bed's bulk density (an independent
+    measure); after it, the rut's column is denser and holds no more mass than it had."""
+    s, _ = run
+    assert s["track_density_before_kg_m3"] == pytest.approx(bed.bulk_density(), rel=0.1)
+    assert s["track_density_after_kg_m3"] > s["track_density_before_kg_m3"]
+    assert 0.7 < s["track_column_mass_retained"] <= 1.02
+
+
 def test_time_series_and_recording(run):
     s, d = run
     ts = pd.read_csv(d / "timeseries.csv")

@@ -1,7 +1,10 @@
 """Measurements from particles and time series: rut height behind a tire and at fixed bed stations,
-steady state and its drift, the plate's sinkage zero, grain overlaps under a load."""
+steady state and its drift, the plate's sinkage zero, grain overlaps under a load, the bulk density
+of the snow under a tire's track or a plate."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -142,3 +145,44 @@ def overlap_summary(positions, radii, mask):
     if len(r) == 0:
         return {"overlap_ratio_p90": float("nan"), "overlap_ratio_max": float("nan")}
     return {"overlap_ratio_p90": float(np.percentile(r, 90)), "overlap_ratio_max": float(r.max())}
+
+
+def bulk_density(masses, inside, area, z_floor, z_top):
+    """Bulk density [kg/m^3] of a column of snow: the mass of the grains whose centres lie in its
+    footprint (``inside``, a mask) over the footprint ``area`` [m^2] times its height
+    ``z_top - z_floor`` [m]. Counting whole grains by their centres is unbiased along a footprint's
+    edge for a homogeneous bed (a grain cut off outside is balanced by one reaching in), and a
+    column from the floor to the snow's top holds every grain whose centre is in the footprint; NaN
+    for an empty or inverted column."""
+    height = float(z_top) - float(z_floor)
+    if not (area > 0 and height > 0 and np.any(inside)):
+        return float("nan")
+    return float(np.sum(masses[inside]) / (area * height))
+
+
+def track_density(positions, radii, masses, x_lo, x_hi, track_half_width, bin_width, *, z_floor=0.0, halves=2):
+    """Bulk density [kg/m^3] of the snow under a tire's track at the stations (x_lo, x_hi),
+    |y| < ``track_half_width`` (y = 0 on the tire's mid-plane), from the floor ``z_floor`` up to the
+    snow surface read as the rut is (:func:`rut_at_stations`: the median of the column tops), and
+    that surface height [m]. Read on the bed before the tire came and after it passed, the same
+    stations give the densification of the pass. ``halves``: how many of the track's two halves
+    lie in the simulated bed (1 behind a mirror wall in the mid-plane). (NaN, NaN) where no rut
+    can be read."""
+    top, _ = rut_at_stations(positions, radii, x_lo, x_hi, track_half_width, bin_width)
+    if not np.isfinite(top):
+        return float("nan"), float("nan")
+    x, y = positions[:, 0], positions[:, 1]
+    inside = (x > x_lo) & (x < x_hi) & (np.abs(y) < track_half_width)
+    area = (x_hi - x_lo) * halves * track_half_width
+    return bulk_density(masses, inside, area, z_floor, top), float(top)
+
+
+def plate_density(positions, masses, centre_xy, radius, z_top, *, z_floor=0.0, area=None):
+    """Bulk density [kg/m^3] of the snow under a flat plate of ``radius`` centred at ``centre_xy``,
+    from the floor up to ``z_top`` (the plate's face when loaded; its first contact before).
+    ``area``: the footprint's area inside the simulated bed (a quarter of the disk on a quarter
+    domain); the whole disk by default. When no grain leaves the column, the loaded density is the
+    undisturbed one times (H - z_floor) / (H - z) for a sinkage z below the first contact H."""
+    inside = np.hypot(positions[:, 0] - centre_xy[0], positions[:, 1] - centre_xy[1]) < radius
+    area = math.pi * radius * radius if area is None else area
+    return bulk_density(masses, inside, area, z_floor, z_top)

@@ -25,6 +25,11 @@ Then, if ``plate_test.unload.enabled``, the unload step of :mod:`~tiresnow.rigs.
 (load lowered, rest state again, Wong's unloading modulus ``unloading_modulus_Pa_m``).
 The summary's ``overlap_ratio_p90`` / ``overlap_ratio_max`` are delta/R* of the grain contacts
 below the disk (within its radius) at the end (:func:`~tiresnow.rigs.measure.overlap_ratios`).
+Densification (:func:`~tiresnow.rigs.measure.plate_density`): ``density_before_kg_m3`` is the bulk
+density of the column under the disk's face, floor to first contact, on the bed as packed;
+``density_under_plate_kg_m3`` the same footprint at rest under the load, floor to the face;
+``column_mass_retained`` the ratio of the two columns' masses (1: the snow under the plate was
+compacted in place; below 1: some was pushed out sideways).
 """
 
 from __future__ import annotations
@@ -37,7 +42,7 @@ import numpy as np
 
 import tiresnow.dem as dem
 
-from .measure import overlap_summary, plate_first_contact
+from .measure import overlap_summary, plate_density, plate_first_contact
 from .probe import attach_probe, finish_run
 from .unload import applied_load, unload_plate
 from .snow import (PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, attach_sintering, materials, plate_symmetric,
@@ -117,8 +122,12 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
     wall0 = time.perf_counter()
     sim, plate, share = build_plate_simulation(cfg, bed, radius_m, load_N, symmetric)
     lx, ly = bed.size
-    surface = plate_zero(bed, (0.0, 0.0) if symmetric else (0.5 * lx, 0.5 * ly), radius_m)
+    centre = (0.0, 0.0) if symmetric else (0.5 * lx, 0.5 * ly)
+    surface = plate_zero(bed, centre, radius_m)
     half_t = 0.5 * p["plate_thickness_m"]
+    footprint = math.pi * radius_m**2 / share  # the part of the disk inside the simulated bed
+    rho_before = plate_density(sim.positions, sim.masses, centre, radius_m, surface, area=footprint)
+    mass_before = rho_before * footprint * surface
 
     def depth(s):
         return surface - (s.body(plate).position[2] - half_t)
@@ -165,6 +174,9 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
     c = sim.body(plate).position
     under = np.hypot(sim.positions[:, 0] - c[0], sim.positions[:, 1] - c[1]) < radius_m
     summary.update(overlap_summary(sim.positions, sim.radii, under))
+    rho = plate_density(sim.positions, sim.masses, centre, radius_m, c[2] - half_t, area=footprint)
+    summary.update({"density_before_kg_m3": rho_before, "density_under_plate_kg_m3": rho,
+                    "column_mass_retained": float(rho * footprint * (c[2] - half_t) / mass_before)})
     # the unload step (Wong's unloading modulus, tiresnow/rigs/unload.py), after the loaded state is measured
     summary.update(unload_plate(sim, cfg, plate, share, load_N, radius_m, probe, every, hold, sinkage,
                                 summary["contact_force_N"], equilibrium))

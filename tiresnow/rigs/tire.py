@@ -43,6 +43,12 @@ its drift ``sinkage_drift_m`` (and the bound ``sinkage_drift_tolerance_m``); ``s
 run where none was found (its statistics then cover the last ``steady_window_s`` and must not be
 read as a steady result).
 
+Densification (:func:`~tiresnow.rigs.measure.track_density`): ``track_density_before_kg_m3`` and
+``track_density_after_kg_m3`` are the bulk density of the snow under the flat tread at the λ
+stations, floor to snow surface (the median column top), on the bed as packed and at the end of the
+run; ``track_column_mass_retained`` is the ratio of the two columns' masses (below 1: the tire
+pushed snow out of its track rather than compacting it).
+
 Contact-model check: ``overlap_ratio_p90`` / ``overlap_ratio_max`` are delta/R* of the grain
 contacts under the contact patch (|x - x_tire| < R sin theta_f, |y - y_tire| < B/2) at the end of
 the run (:func:`~tiresnow.rigs.measure.overlap_ratios`); Hertz assumes delta << R*.
@@ -61,7 +67,7 @@ import tiresnow.dem as dem
 from tiresnow.config import config_hash
 from tiresnow.dem import checkpoint
 
-from .measure import (detect_steady, overlap_summary, rut_at_stations, rut_height, station_window,
+from .measure import (detect_steady, overlap_summary, rut_at_stations, rut_height, station_window, track_density,
                       steady_drift_tolerance, window_drift)
 from .probe import attach_probe, finish_run
 from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, simulation_options, tire_geometry,
@@ -312,6 +318,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     out_dir.mkdir(parents=True, exist_ok=True)
     wall0 = time.perf_counter()
     sim, tire, share = build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=rigid_bed, symmetric=symmetric)
+    packed = sim.positions.copy()  # the bed before the tire came, for the track's densification
     r, b = tire_geometry(cfg)
     surface = bed.surface_height
     grain = cfg["snow"]["particle_radius_m"]
@@ -373,6 +380,11 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     h1_st = rut - (surface - h0) if math.isfinite(rut) and h0 > 0 else float("nan")
     summary.update({"h1_m": float(h1_st), "rebound_ratio": float(h1_st / h0) if h0 > 0 else float("nan"),
                     "rut_stations_m": [float(x_lo), float(x_hi)], "rut_columns": int(n_cols)})
+    halves = 1 if symmetric else 2  # a half-width bed holds one half of the track
+    rho0, top0 = track_density(packed - (0.0, y0, 0.0), sim.radii, sim.masses, x_lo, x_hi, track, bin_w, halves=halves)
+    rho1, top1 = track_density(p, sim.radii, sim.masses, x_lo, x_hi, track, bin_w, halves=halves)
+    summary.update({"track_density_before_kg_m3": rho0, "track_density_after_kg_m3": rho1,
+                    "track_column_mass_retained": float(rho1 * top1 / (rho0 * top0))})
     summary.update({"n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
                     "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
                     "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
