@@ -86,14 +86,17 @@ class Bed:
             sim.add_bonds(self.bond_model, pairs=self.bond_pairs + idx[0])
         return idx
 
-    def save(self, path):
-        """Write the bed to ``path`` (npz with a JSON metadata record)."""
+    def save(self, path, provenance=None):
+        """Write the bed to ``path`` (npz with a JSON metadata record); ``provenance``: the
+        caller's JSON-able record of where the bed comes from, stored as ``provenance_json``
+        (read by :func:`tiresnow.artifacts.read_bed`)."""
         meta = {"size": list(self.size), "height": self.height, "material": asdict(self.material),
                 "bond_model": None if self.bond_model is None else asdict(self.bond_model),
                 "seed": self.seed, "settle_time": self.settle_time}
+        extra = {} if provenance is None else {"provenance_json": np.array(json.dumps(provenance, sort_keys=True))}
         with open(path, "wb") as fh:
             np.savez_compressed(fh, positions=self.positions, radii=self.radii,
-                                bond_pairs=self.bond_pairs, meta=np.array(json.dumps(meta)))
+                                bond_pairs=self.bond_pairs, meta=np.array(json.dumps(meta)), **extra)
 
 
 def load_bed(path) -> Bed:

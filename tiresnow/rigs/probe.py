@@ -96,10 +96,17 @@ def write_run_snapshot(path, probe, title=""):
                    title=title or ", ".join(filter(None, (probe.label, f"t = {sim.time:.3f} s"))))
 
 
-def finish_run(out_dir, probe, columns, summary, title=""):
+def finish_run(out_dir, probe, columns, summary, title="", *, cfg=None, kind=None):
     """Write a run's outputs atomically: time series, then the recording under its final name,
-    the last-frame picture, then ``summary.json`` last (its presence marks a complete run)."""
+    the last-frame picture, then ``summary.json`` last (its presence marks a complete run).
+    With ``cfg`` and ``kind`` ('tire_run', ...) the summary gains its ``provenance`` record
+    (:func:`tiresnow.artifacts.provenance`, with the time series' SHA-256), also in ``summary``."""
     io.write_csv(out_dir / "timeseries.csv", columns)
+    if cfg is not None:
+        from tiresnow import artifacts
+
+        summary["provenance"] = artifacts.provenance(
+            kind, cfg, timeseries_sha256=artifacts.file_sha256(out_dir / "timeseries.csv"))
     if probe.recorder is not None:
         probe.recorder.close()
         io.finish_recording(*probe.recording_paths)

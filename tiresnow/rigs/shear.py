@@ -220,7 +220,7 @@ def run_shear_test(cfg, bed, normal_stress_Pa, out_dir, progress=True):
                "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
                "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
                "seed": int(bed.seed)}
-    finish_run(out_dir, probe, cols, summary)
+    finish_run(out_dir, probe, cols, summary, cfg=cfg, kind="shear_run")
     return summary
 
 

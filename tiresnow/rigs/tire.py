@@ -383,7 +383,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     half_contact = math.sqrt(2.0 * r * h0 - h0 * h0)  # R sin(theta_f)
     under = (np.abs(sim.positions[:, 0] - c[0]) < half_contact) & (np.abs(sim.positions[:, 1] - c[1]) < 0.5 * b)
     summary.update(overlap_summary(sim.positions, sim.radii, under))
-    finish_run(out_dir, probe, cols, summary)
+    finish_run(out_dir, probe, cols, summary, cfg=cfg, kind="tire_run")
     return summary
 
 

@@ -102,7 +102,13 @@ def logged(snakemake):
     log = snakemake.log[0] if len(snakemake.log) else None
     if log is None:
         logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-        yield logging.getLogger(snakemake.rule)
+        logger = logging.getLogger(snakemake.rule)
+        try:
+            yield logger
+        except Exception as err:
+            if _is_refusal(err):
+                refuse(snakemake, err, logger)
+            raise
         return
     Path(log).parent.mkdir(parents=True, exist_ok=True)
     with open(log, "a", buffering=1) as fh, contextlib.redirect_stdout(fh), contextlib.redirect_stderr(fh):
@@ -115,11 +121,102 @@ def logged(snakemake):
         logger = logging.getLogger(snakemake.rule)
         try:
             yield logger
-        except BaseException:
+        except Exception as err:
+            if _is_refusal(err):
+                refuse(snakemake, err, logger)
             logger.exception("rule %s failed", snakemake.rule)
             raise
         finally:
             root.removeHandler(handler)
+
+
+# ------------------------------------------------------------------- damaged and foreign inputs
+
+DEBUG = os.environ.get("TIRESNOW_DEBUG", "") not in ("", "0")
+"""TIRESNOW_DEBUG=1: a refused file fails the job with the full traceback, and is not deleted."""
+
+
+def _is_refusal(err) -> bool:
+    from tiresnow.artifacts import ArtifactError
+
+    return isinstance(err, ArtifactError) and not DEBUG
+
+
+def _workflow_made(path) -> bool:
+    """A file under the work directory's results/ (what the workflow writes; never a user's file)."""
+    try:
+        Path(path).resolve().relative_to(Path.cwd().resolve() / "results")
+        return True
+    except ValueError:
+        return False
+
+
+def refuse(snakemake, err, logger):
+    """A refused input (:class:`tiresnow.artifacts.ArtifactError`): delete it when the workflow made
+    it and it is one of this job's inputs (so that the next run of the same command remakes it
+    and redoes exactly the jobs that read it), delete this job's outputs, write one line to the
+    rule's log and to stderr, and end the job with exit status 1 (no traceback)."""
+    path = Path(err.path)
+    inputs = {Path(str(f)).resolve() for f in snakemake.input}
+    line = str(err)
+    if path.resolve() in inputs and _workflow_made(path) and path.is_file():
+        path.unlink()
+        line = err.after_delete()
+    for out in snakemake.output:
+        with contextlib.suppress(OSError):
+            os.unlink(str(out))
+    logger.error("%s", line)
+    print(f"tiresnow: error: {line}", file=sys.__stderr__, flush=True)
+    raise SystemExit(1)
+
+
+def study(snakemake) -> dict:
+    """The study sections' hashes (:func:`tiresnow.artifacts.study_hashes`) of this workflow's config."""
+    from tiresnow.artifacts import study_hashes
+
+    return study_hashes(snakemake.config)
+
+
+def stamped(obj: dict, snakemake, kind: str, **extra) -> dict:
+    """``obj`` with its ``provenance`` record (:func:`tiresnow.artifacts.provenance`) of this study."""
+    from tiresnow.artifacts import provenance
+
+    return {**obj, "provenance": provenance(kind, snakemake.config, **extra)}
+
+
+def with_study_column(frame, snakemake):
+    """A collected table with its :data:`tiresnow.artifacts.STUDY_COLUMN` (this study's id)."""
+    from tiresnow.artifacts import STUDY_COLUMN, study_id
+
+    return frame.assign(**{STUDY_COLUMN: study_id(snakemake.config)})
+
+
+def read_table(snakemake, path, which):
+    """A collected table of this study (:func:`tiresnow.artifacts.read_table`)."""
+    from tiresnow import artifacts
+
+    return artifacts.read_table(path, which, study(snakemake))
+
+
+def read_fit(snakemake, path, kind):
+    """A fit result of this study (:func:`tiresnow.artifacts.read_fit`), without its provenance."""
+    from tiresnow import artifacts
+
+    return artifacts.read_fit(path, kind, study(snakemake))
+
+
+def read_summary(snakemake, path, kind):
+    """A run summary of this study (:func:`tiresnow.artifacts.read_summary`), without its provenance."""
+    from tiresnow import artifacts
+
+    return artifacts.read_summary(path, kind, study(snakemake))
+
+
+def read_series(snakemake, path, kind, columns=("time_s",)):
+    """A run's time series, checked against its summary (:func:`tiresnow.artifacts.read_timeseries`)."""
+    from tiresnow import artifacts
+
+    return artifacts.read_timeseries(path, columns, study(snakemake), kind)
 
 
 def rig_cfg(snakemake) -> dict:

@@ -3,37 +3,41 @@ run, with its directory and its bed's bulk density); for the tire also the per-c
 
 from pathlib import Path
 
-from _helpers import logged, read_json, write_csv, write_parquet
+from _helpers import logged, study, with_study_column, write_csv, write_parquet
 
 RULE = "collect_plate_runs"
 
 
 def main(snakemake):
     with logged(snakemake) as log:
-        from tiresnow.analysis import study
+        from tiresnow import artifacts
+        from tiresnow.analysis import study as tables
 
+        mine = study(snakemake)
+        kind = f"{snakemake.params.kind}_run"
         summaries = []
         for path in snakemake.input.summaries:
-            s = read_json(path)
+            s = artifacts.read_summary(path, kind, mine)
             s["run_dir"] = str(Path(path).parent)
             if snakemake.params.kind == "plate":
                 s["bed"] = Path(path).parent.parent.name  # plate/{bed}/radius..._load.../summary.json
             summaries.append(s)
-        beds = [read_json(p) for p in snakemake.input.beds]
+        beds = [artifacts.read_bed_info(p, mine) for p in snakemake.input.beds]
         if snakemake.params.kind == "plate":
-            table = study.plate_table(summaries)
+            table = tables.plate_table(summaries)
             density = {(b.get("bed") or ("deep" if b["deep"] else "standard")): b["bulk_density_kg_m3"] for b in beds}
             table["bed_bulk_density_kg_m3"] = table["bed"].map(density)
-            write_csv(snakemake.output.table, table)
+            write_csv(snakemake.output.table, with_study_column(table, snakemake))
             log.info("%d plate runs, %d at equilibrium", len(table), int(table["equilibrium"].sum()))
             return
-        table = study.tire_table(summaries)
+        table = tables.tire_table(summaries)
         density = {int(b["repeat"]): b["bulk_density_kg_m3"] for b in beds}
         table["bed_bulk_density_kg_m3"] = table["repeat"].map(density)
+        table = with_study_column(table, snakemake)
         write_csv(snakemake.output.table, table)
         write_parquet(snakemake.output.parquet, table)
-        cells = study.steady_cells(table, confidence=snakemake.params.confidence)
-        write_csv(snakemake.output.cells, cells)
+        cells = tables.steady_cells(table, confidence=snakemake.params.confidence)
+        write_csv(snakemake.output.cells, with_study_column(cells, snakemake))
         log.info("%d tire runs, %d steady, %d cells", len(table), int(table["steady"].sum()), len(cells))
 
 

@@ -3,7 +3,7 @@ repeat-0 bed (tire/controls.csv)."""
 
 import pandas as pd
 
-from _helpers import logged, read_json, write_csv
+from _helpers import logged, read_summary, read_table, study, write_csv
 
 RULE = "collect_tire_controls"
 
@@ -12,11 +12,13 @@ def main(snakemake):
     with logged(snakemake) as log:
         import numpy as np
 
-        runs = pd.read_csv(snakemake.input.table)
-        depth = float(read_json(snakemake.input.bed)["height_m"])
+        from tiresnow.artifacts import read_bed_info
+
+        runs = read_table(snakemake, snakemake.input.table, "steady_state")
+        depth = float(read_bed_info(snakemake.input.bed, study(snakemake))["height_m"])
         rows = []
         for path in snakemake.input.controls:
-            c = read_json(path)
+            c = read_summary(snakemake, path, "tire_run")
             twin = runs[np.isclose(runs["load_N"], c["load_N"]) & np.isclose(runs["slip"], c["slip"])
                         & (runs["repeat"] == 0)]
             z = float(twin["sinkage_m"].iloc[0]) if len(twin) else float("nan")

@@ -4,7 +4,7 @@ fitted surfaces and the model errors; refits nothing but the grid's trends."""
 
 import pandas as pd
 
-from _helpers import logged, read_json, write_csv, write_json
+from _helpers import logged, read_fit, read_json, read_table, write_csv, write_json
 
 RULE = "export_model_card"
 
@@ -15,11 +15,11 @@ def main(snakemake):
         from tiresnow.analysis import study
 
         p, i = snakemake.params, snakemake.input
-        runs = pd.read_csv(i.table)
-        cells = pd.read_csv(i.cells)
-        cal = read_json(i.bekker)
+        runs = read_table(snakemake, i.table, "steady_state")
+        cells = read_table(snakemake, i.cells, "steady_cells")
+        cal = read_fit(snakemake, i.bekker, "bekker_fit")
         soil = study.bekker_params(cal)
-        surf = study.surfaces_from_dict(read_json(i.surface))
+        surf = study.surfaces_from_dict(read_fit(snakemake, i.surface, "surface_fit"))
         errors = pd.read_csv(i.errors_dem)
         threshold = p.export["fit_for_use_max_rel_error"]
         fitness = study.model_fitness(errors, threshold)
@@ -27,18 +27,18 @@ def main(snakemake):
         grid, trends = study.lookup_grid(runs, surf, soil, width=p.tire["width_m"], fitness=fitness,
                                          n_loads=p.export["lookup_n_loads"], n_slips=p.export["lookup_n_slips"],
                                          confidence=p.confidence)
-        protocol = read_json(i.bekker_protocol) if str(i.bekker_protocol) != str(i.bekker) else None
+        protocol = read_fit(snakemake, i.bekker_protocol, "bekker_fit") if str(i.bekker_protocol) != str(i.bekker) else None
         card = study.model_card(cfg=p.cfg, config_hash=p.config_hash, calibration=cal, surfaces=surf, trends=trends,
                                 cells=cells, tire=p.tire, version=tiresnow.__version__, fitness=fitness,
                                 rigid_mode=pd.read_csv(i.rigid_mode), calibration_protocol=protocol)
         if "shear" in i.keys():  # the shear stage (workflow/rules/shear.smk)
-            jh = read_json(i.shear)["janosi_hanamoto"]
+            jh = read_fit(snakemake, i.shear, "shear_fit")["janosi_hanamoto"]
             card["shear"] = {"janosi_hanamoto": {k: jh[k] for k in ("cohesion_Pa", "friction_angle_rad", "shear_modulus_m",
                                                                      "ci", "r2", "at_bound")},
                              "traction_curves_file": "../analysis/traction_curves.csv",
                              "saturation": pd.read_csv(i.saturation).to_dict("records")}
         if "rear_arc" in i.keys():  # the rear-arc model the comparison supports, with k_u
-            card["rear_arc"] = {**read_json(i.rear_arc), "unloading_modulus": read_json(i.unloading)}
+            card["rear_arc"] = {**read_json(i.rear_arc), "unloading_modulus": read_fit(snakemake, i.unloading, "unloading_fit")}
         write_csv(snakemake.output.lookup, table)
         write_csv(snakemake.output.grid, grid)
         write_json(snakemake.output.card, card)

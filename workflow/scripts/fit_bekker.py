@@ -4,7 +4,7 @@ the tire bed's depth (bekker_tiredepth.json); plus a readable fit summary."""
 
 import pandas as pd
 
-from _helpers import logged, write_json, write_text
+from _helpers import logged, read_table, stamped, write_json, write_text
 
 RULE = "fit_bekker"
 
@@ -44,14 +44,14 @@ def main(snakemake):
         from tiresnow.analysis import study
 
         p = snakemake.params
-        plates = study.plate_table(pd.read_csv(snakemake.input.table).to_dict("records"))
+        plates = study.plate_table(read_table(snakemake, snakemake.input.table, "plate_runs").to_dict("records"))
         kw = dict(confidence=p.confidence, bootstrap=p.bootstrap, resolution_bias=p.resolution_bias)
         cal = study.calibrate_bekker(plates, kind="standard", **kw)
-        write_json(snakemake.output.fit, cal)
+        write_json(snakemake.output.fit, stamped(cal, snakemake, "bekker_fit"))
         text = report_text(cal, plates)
         if "tiredepth" in snakemake.output.keys():
             like = study.calibrate_bekker(plates, kind="tiredepth", **kw)
-            write_json(snakemake.output.tiredepth, like)
+            write_json(snakemake.output.tiredepth, stamped(like, snakemake, "bekker_fit"))
             text += "\n" + report_text(like, plates)
             log.info("tire-depth bed: k_c = %.4g, k_phi = %.4g, n = %.4g", like["fit"]["k_c"], like["fit"]["k_phi"],
                      like["fit"]["n"])

@@ -3,7 +3,7 @@ fitted once (JSON, read by the export, the figures and the summary) + the statsm
 
 import pandas as pd
 
-from _helpers import logged, write_json, write_text
+from _helpers import logged, read_table, stamped, write_json, write_text
 
 RULE = "fit_response_surface"
 
@@ -12,10 +12,10 @@ def main(snakemake):
     with logged(snakemake) as log:
         from tiresnow.analysis import study
 
-        runs = pd.read_csv(snakemake.input.table)
+        runs = read_table(snakemake, snakemake.input.table, "steady_state")
         surf = study.fit_surfaces(runs, confidence=snakemake.params.confidence)
         p, q = surf["power_law"], surf["quadratic"]
-        write_json(snakemake.output.fit, study.surfaces_to_dict(surf))
+        write_json(snakemake.output.fit, stamped(study.surfaces_to_dict(surf), snakemake, "surface_fit"))
         lines = ["Power law h = a Fz^b (1 - c s)   [h in m, Fz in N]  (scipy curve_fit, t intervals, "
                  f"{p.covariance_type} covariance over {surf['n_clusters']} repeat(s))", "",
                  f"{'param':<6}{'estimate':>14}{'std err':>12}{'ci low':>14}{'ci high':>14}{'p':>12}"]

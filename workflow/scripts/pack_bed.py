@@ -3,13 +3,14 @@ its description (.json: particle count, surface height, packing fraction, bulk d
 
 import time
 
-from _helpers import atomic_path, logged, rig_cfg, set_threads, write_json
+from _helpers import atomic_path, logged, rig_cfg, set_threads, stamped, write_json
 
 RULE = "pack_plate_bed"
 
 
 def main(snakemake):
     with logged(snakemake) as log:
+        from tiresnow.artifacts import provenance
         from tiresnow.rigs import make_plate_bed, make_tire_bed
 
         cfg = rig_cfg(snakemake)
@@ -23,7 +24,7 @@ def main(snakemake):
             bed = make_tire_bed(cfg, int(p.repeat), depth_m=depth)
         wall = time.perf_counter() - t0
         with atomic_path(snakemake.output.bed) as tmp:
-            bed.save(tmp)
+            bed.save(tmp, provenance=provenance("bed", cfg, rig=p.rig))
         info = {
             "rig": p.rig, "deep": bool(p.deep), "repeat": p.repeat, "seed": int(bed.seed),
             "bed": getattr(p, "bed_name", None),
@@ -32,7 +33,7 @@ def main(snakemake):
             "packing_fraction": bed.packing_fraction(), "bulk_density_kg_m3": bed.bulk_density(),
             "settle_time_s": float(bed.settle_time), "wall_time_s": wall,
         }
-        write_json(snakemake.output.info, info)
+        write_json(snakemake.output.info, stamped(info, snakemake, "bed_info", rig=p.rig))
         log.info("bed %s: %d grains, %d bonds, bulk density %.0f kg/m^3, %.1f s",
                  snakemake.output.bed, info["n_particles"], info["n_bonds"], info["bulk_density_kg_m3"], wall)
 

@@ -1,8 +1,6 @@
 """Rule plot_plate: plate sinkage vs load per radius, and the fitted pressure-sinkage law."""
 
-import pandas as pd
-
-from _helpers import logged, read_json, save_figure
+from _helpers import logged, read_fit, read_table, save_figure
 
 RULE = "plot_plate"
 
@@ -11,8 +9,8 @@ def main(snakemake):
     with logged(snakemake):
         from tiresnow.analysis import figures
 
-        plates = pd.read_csv(snakemake.input.table)
-        fit = read_json(snakemake.input.bekker)["fit"]
+        plates = read_table(snakemake, snakemake.input.table, "plate_runs")
+        fit = read_fit(snakemake, snakemake.input.bekker, "bekker_fit")["fit"]
         dpi = snakemake.params.dpi
         save_figure(figures.plate_sinkage(plates, fit), snakemake.output.sinkage, dpi)
         save_figure(figures.pressure_sinkage(plates, fit), snakemake.output.pressure, dpi)

@@ -3,7 +3,7 @@ equivalent friction coefficient against the literature band."""
 
 import pandas as pd
 
-from _helpers import logged, save_figure
+from _helpers import logged, read_table, save_figure
 
 RULE = "plot_tire_steady"
 
@@ -12,8 +12,8 @@ def main(snakemake):
     with logged(snakemake):
         from tiresnow.analysis import figures
 
-        runs = pd.read_csv(snakemake.input.table)
-        cells = pd.read_csv(snakemake.input.cells)
+        runs = read_table(snakemake, snakemake.input.table, "steady_state")
+        cells = read_table(snakemake, snakemake.input.cells, "steady_cells")
         pred = pd.read_csv(snakemake.input.predictions)
         theory = pred[pred["model"] == "theoretical"].drop_duplicates("load_N")[["load_N", "sinkage_m"]]
         dpi = snakemake.params.dpi

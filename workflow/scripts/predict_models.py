@@ -4,7 +4,7 @@ summaries, the epsilon / lambda used, and Wong's rigid-mode check per cell."""
 
 import pandas as pd
 
-from _helpers import logged, read_json, write_csv, write_json
+from _helpers import logged, read_fit, read_table, write_csv, write_json
 
 RULE = "predict_models"
 
@@ -13,8 +13,8 @@ def main(snakemake):
     with logged(snakemake) as log:
         from tiresnow.analysis import study
 
-        cells = pd.read_csv(snakemake.input.cells)
-        soil = study.bekker_params(read_json(snakemake.input.bekker))
+        cells = read_table(snakemake, snakemake.input.cells, "steady_cells")
+        soil = study.bekker_params(read_fit(snakemake, snakemake.input.bekker, "bekker_fit"))
         m, tire = snakemake.params.models, snakemake.params.tire
         res = study.compare_models(cells, soil, radius=tire["radius_m"], width=tire["width_m"],
                                    epsilon=m["epsilon"], rebound_ratio=m["rebound_ratio_source"])

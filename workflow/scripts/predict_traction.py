@@ -3,7 +3,7 @@ saturation slips, the rear-arc comparison and the summary.md section."""
 
 import pandas as pd
 
-from _helpers import logged, read_json, write_csv, write_json, write_text
+from _helpers import logged, read_fit, read_table, write_csv, write_json, write_text
 
 RULE = "predict_traction"
 
@@ -13,9 +13,9 @@ def main(snakemake):
         from tiresnow.analysis import study, traction
 
         i, p = snakemake.input, snakemake.params
-        cells = pd.read_csv(i.cells)
-        soil = study.bekker_params(read_json(i.bekker))
-        shear = read_json(i.shear)
+        cells = read_table(snakemake, i.cells, "steady_cells")
+        soil = study.bekker_params(read_fit(snakemake, i.bekker, "bekker_fit"))
+        shear = read_fit(snakemake, i.shear, "shear_fit")
         fit = traction.shear_fit_from_dict(shear["janosi_hanamoto"])
         r, b, mu_i = p.tire["radius_m"], p.tire["width_m"], p.interface_friction
         pred = traction.predict_traction(cells, soil, fit.params(), radius=r, width=b, interface_friction=mu_i)
@@ -30,7 +30,7 @@ def main(snakemake):
         write_csv(snakemake.output.saturation, sat)
         rear = choice = ku = None
         if "unloading" in i.keys():
-            ku = read_json(i.unloading)
+            ku = read_fit(snakemake, i.unloading, "unloading_fit")
             comp = traction.rear_arc_comparison(cells, soil, ku, radius=r, width=b)
             choice = traction.rear_arc_choice(comp)
             rear = comp

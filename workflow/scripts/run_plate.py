@@ -3,20 +3,20 @@ recording.rrd into the run directory, each atomically."""
 
 from pathlib import Path
 
-from _helpers import logged, rig_cfg, set_threads
+from _helpers import logged, rig_cfg, set_threads, study
 
 RULE = "plate_run"
 
 
 def main(snakemake):
     with logged(snakemake) as log:
-        from tiresnow.dem.packing import load_bed
+        from tiresnow.artifacts import read_bed
         from tiresnow.rigs import run_plate_test
 
         cfg = rig_cfg(snakemake)
         set_threads(snakemake.threads)
         p = snakemake.params
-        bed = load_bed(snakemake.input.bed)
+        bed = read_bed(snakemake.input.bed, study(snakemake), rig="plate")
         out_dir = Path(snakemake.output.summary).parent
         s = run_plate_test(cfg, bed, p.radius_m, p.load_N, out_dir, progress=True)
         log.info("plate r = %g m, F = %g N: sinkage %.2f mm, equilibrium %s, %.0f s wall",

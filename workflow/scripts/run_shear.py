@@ -3,19 +3,19 @@ recording.rrd into the run directory, each atomically."""
 
 from pathlib import Path
 
-from _helpers import logged, rig_cfg, set_threads
+from _helpers import logged, rig_cfg, set_threads, study
 
 RULE = "shear_run"
 
 
 def main(snakemake):
     with logged(snakemake) as log:
-        from tiresnow.dem.packing import load_bed
+        from tiresnow.artifacts import read_bed
         from tiresnow.rigs.shear import run_shear_test
 
         cfg = rig_cfg(snakemake)
         set_threads(snakemake.threads)
-        bed = load_bed(snakemake.input.bed)
+        bed = read_bed(snakemake.input.bed, study(snakemake), rig="shear")
         s = run_shear_test(cfg, bed, snakemake.params.sigma_Pa, Path(snakemake.output.summary).parent, progress=True)
         log.info("shear sigma = %g Pa: largest tau %.1f kPa at %.1f mm, sigma %.1f kPa, balance %.3f, %.0f s wall",
                  snakemake.params.sigma_Pa, 1e-3 * s["peak_shear_stress_Pa"], 1e3 * s["peak_displacement_m"],

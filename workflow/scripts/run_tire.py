@@ -4,22 +4,25 @@ into the run directory, each atomically."""
 
 from pathlib import Path
 
-from _helpers import logged, rig_cfg, set_threads
+from _helpers import logged, rig_cfg, set_threads, study
 
 RULE = "tire_run"
 
 
 def main(snakemake):
     with logged(snakemake) as log:
-        from tiresnow.dem.packing import load_bed
+        from tiresnow.artifacts import check_drop, read_bed
         from tiresnow.rigs import run_tire_test
+        from tiresnow.rigs.tire import drop_meta
 
         cfg = rig_cfg(snakemake)
         set_threads(snakemake.threads)
         p = snakemake.params
-        bed = load_bed(snakemake.input.bed)
+        bed = read_bed(snakemake.input.bed, study(snakemake), rig="tire")
         out_dir = Path(snakemake.output.summary).parent
         drop = getattr(snakemake.input, "drop", None)  # tire_control_run has none: it drops itself
+        if drop is not None:
+            check_drop(drop, drop_meta(cfg, bed, p.load_N, p.repeat))
         s = run_tire_test(cfg, bed, p.load_N, p.slip, p.repeat, out_dir, progress=True, drop=drop)
         log.info("tire Fz = %g N, s = %g, repeat %d: sinkage %.2f mm, mu_eq %.3f, steady %s, %.0f s wall",
                  p.load_N, p.slip, p.repeat, 1e3 * s["sinkage_m"], s["mu_eq"], s["steady"], s["wall_time_s"])

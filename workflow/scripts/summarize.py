@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from _helpers import logged, read_json, write_text
+from _helpers import logged, read_fit, read_json, read_table, write_text
 
 RULE = "summarize"
 
@@ -15,7 +15,7 @@ def main(snakemake):
         from tiresnow.analysis import error_summary, study
 
         i, p = snakemake.input, snakemake.params
-        runs = pd.read_csv(i.table)
+        runs = read_table(snakemake, i.table, "steady_state")
         errors_dem = pd.read_csv(i.errors_dem)
         errors_theory = pd.read_csv(i.errors_theory)
         models = read_json(i.models)
@@ -23,14 +23,14 @@ def main(snakemake):
             predictions=pd.read_csv(i.predictions), errors_vs_dem=errors_dem, summary_vs_dem=error_summary(errors_dem),
             errors_vs_theoretical=errors_theory if len(errors_theory) else None,
         )
-        used = read_json(i.bekker_used)
-        protocol = read_json(i.bekker)
+        used = read_fit(snakemake, i.bekker_used, "bekker_fit")
+        protocol = read_fit(snakemake, i.bekker, "bekker_fit")
         controls = pd.read_csv(i.controls) if i.get("controls") and Path(str(i.controls)).is_file() else None
         text = study.summary_markdown(
-            cfg=p.cfg, config_hash=p.config_hash, plates=pd.read_csv(i.plates), calibration=used,
+            cfg=p.cfg, config_hash=p.config_hash, plates=read_table(snakemake, i.plates, "plate_runs"), calibration=used,
             protocol=protocol if str(i.bekker_used) != str(i.bekker) else None,
-            runs=runs, cells=pd.read_csv(i.cells), models=models,
-            surfaces=study.surfaces_from_dict(read_json(i.surface)), rigid_mode=pd.read_csv(i.rigid_mode),
+            runs=runs, cells=read_table(snakemake, i.cells, "steady_cells"), models=models,
+            surfaces=study.surfaces_from_dict(read_fit(snakemake, i.surface, "surface_fit")), rigid_mode=pd.read_csv(i.rigid_mode),
             tire_controls=controls,
         )
         if "traction_section" in i.keys():  # shear stage (workflow/rules/shear.smk)
