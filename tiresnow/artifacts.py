@@ -55,7 +55,7 @@ from tiresnow.config import config_hash
 
 __all__ = ["ArtifactError", "STUDY_SECTIONS", "FORMAT_VERSION", "study_hashes", "study_id", "provenance",
            "file_sha256", "read_bed", "read_bed_info", "check_drop", "read_summary", "read_timeseries",
-           "read_table", "read_fit", "read_user_csv", "STUDY_COLUMN"]
+           "read_table", "read_fit", "read_user_csv", "check_recording", "STUDY_COLUMN", "TABLES"]
 
 FORMAT_VERSION = 1
 """Version of the provenance records and of the files' layouts they vouch for."""
@@ -127,8 +127,8 @@ def _check_record(path, record, kind, study, redo, kinds=None):
     kinds = kinds or (kind,)
     name = _KIND_NAMES.get(kind, kind)
     if not isinstance(record, Mapping):
-        raise ArtifactError(path, f"has no provenance record (written by hand, or by a tiresnow older than "
-                                  f"format version {FORMAT_VERSION}), so it cannot be told to belong to this study", redo)
+        raise ArtifactError(path, "has no provenance record (written by hand or by a tiresnow from before the "
+                                  "records), so it cannot be told to belong to this study", redo)
     if record.get("kind") not in kinds:
         raise ArtifactError(path, f"a {_KIND_NAMES.get(record.get('kind'), record.get('kind'))}, not a {name}", redo)
     if record.get("format_version") != FORMAT_VERSION:
@@ -272,9 +272,14 @@ def check_drop(path, meta: Mapping):
     if "format_version" not in arrays or "meta_json" not in arrays:
         held = "a bed file" if "positions" in arrays else "another .npz"
         raise ArtifactError(p, f"{held}, not a DEM checkpoint", CHECKPOINT_REDO)
-    for key in ("p_positions", "p_velocities", "p_radii"):
-        if key in arrays:
-            _finite_array(p, arrays, key, name, CHECKPOINT_REDO, arrays[key].ndim)
+    need = ([f"p_{k}" for k in checkpoint._PARTICLE] + [f"bd_{k}" for k in checkpoint._BONDS]
+            + [f"l_{k}" for k in checkpoint._LISTS] + [f"b_{k}" for k in checkpoint._BODY]
+            + [f"s_{k}" for k in checkpoint._SCALARS] + ["wall_loads", "dt", "domain", "observers", "counts"])
+    missing = [k for k in need if k not in arrays]
+    if missing:
+        raise ArtifactError(p, f"lacks {missing[0]!r} (an older or foreign checkpoint)", CHECKPOINT_REDO)
+    for key in ("p_positions", "p_velocities", "p_radii", "s_time", "dt"):
+        _finite_array(p, arrays, key, name, CHECKPOINT_REDO, arrays[key].ndim)
     try:
         checkpoint.check(p, dict(meta))
     except checkpoint.CheckpointError:
@@ -359,15 +364,17 @@ SUMMARY_KEYS = {
 RUN_REDO = "redo that run"
 
 
-def read_summary(path, kind: str, study: Mapping | None = None) -> dict:
-    """A run's ``summary.json`` (``kind``: 'tire_run', 'plate_run', 'shear_run'), checked whole and
-    of this study; returned without its provenance record. A steady tire run must have a finite
-    sinkage; the tire control's runs are tire runs."""
-    name = _KIND_NAMES[kind]
+def read_summary(path, kind: str | None, study: Mapping | None = None) -> dict:
+    """A run's ``summary.json`` (``kind``: 'tire_run', 'plate_run', 'shear_run'; None: any of
+    them), checked whole and of this study; returned without its provenance record. A steady tire
+    run must have a finite sinkage; the tire control's runs are tire runs."""
+    name = _KIND_NAMES[kind] if kind else "run summary"
     data = _read_json(path, name, RUN_REDO)
     p = Path(path)
     record = data.pop("provenance", None)
-    _check_record(p, record, kind, study, RUN_REDO)
+    kinds = (kind,) if kind else tuple(SUMMARY_KEYS)
+    _check_record(p, record, kinds[0], study, RUN_REDO, kinds=kinds)
+    kind = record["kind"]
     _check_keys(p, data, SUMMARY_KEYS[kind], name, RUN_REDO)
     if kind == "tire_run" and data["steady"]:
         _check_keys(p, data, {"sinkage_m": "number"}, name, RUN_REDO)
@@ -413,11 +420,18 @@ def read_fit(path, kind: str, study: Mapping | None = None) -> dict:
 
 # ------------------------------------------------------------------------------------- CSV files
 
-def _read_csv(path, name, redo):
+def _read_csv(path, name, redo, whole_lines=True):
+    """``whole_lines``: refuse a file whose last line has no end (what pandas and the writers
+    always write; a file cut short mostly ends mid-line)."""
     import pandas as pd
 
     p = _exists(path, name, redo)
     head = _head(p)
+    if whole_lines:
+        with open(p, "rb") as fh:
+            fh.seek(-1, 2)
+            if fh.read(1) != b"\n":
+                raise ArtifactError(p, f"not a complete {name} (cut short: its last line has no end)", redo)
     if head.startswith(b"PK") or head.startswith(b"PAR1") or head.lstrip()[:1] in (b"{", b"["):
         raise ArtifactError(p, f"not a {name} (it holds {_what_is(head) if not head.startswith(b'PAR1') else 'Parquet'}, "
                                "not CSV)", redo)
@@ -473,10 +487,13 @@ def read_timeseries(path, columns=("time_s",), study: Mapping | None = None, kin
     summary = p.parent / "summary.json"
     if not summary.is_file():
         raise ArtifactError(p, "no summary.json beside it to vouch for it", RUN_REDO)
-    data = _read_json(summary, "run summary", RUN_REDO)
-    record = data.get("provenance")
-    kinds = (kind,) if kind else ("tire_run", "plate_run", "shear_run")
-    _check_record(summary, record, kinds[0], study, RUN_REDO, kinds=kinds)
+    try:  # the summary vouches for the series: a problem with it is the series' (delete it: the run is redone)
+        data = _read_json(summary, "run summary", RUN_REDO)
+        record = data.get("provenance")
+        kinds = (kind,) if kind else tuple(SUMMARY_KEYS)
+        _check_record(summary, record, kinds[0], study, RUN_REDO, kinds=kinds)
+    except ArtifactError as err:
+        raise ArtifactError(p, f"its run's summary.json: {err.problem}", RUN_REDO) from None
     want = record.get("timeseries_sha256")
     if want != file_sha256(p):
         raise ArtifactError(p, "not the time series its run's summary.json records (cut short, changed, or "
@@ -529,10 +546,34 @@ def read_user_csv(path, columns: Mapping, finite=(), name="CSV file"):
     without NaN, at least one row). Never deleted: the fix is the person's."""
     fix = "correct the file (columns " + ", ".join(columns) + ")"
     try:
-        p, frame = _read_csv(path, name, None)
+        p, frame = _read_csv(path, name, None, whole_lines=False)
         if frame.empty:
             raise ArtifactError(p, f"a {name} with a header and no rows", None)
         _check_columns(p, frame, columns, name, None, finite=finite)
     except ArtifactError as err:
         raise ArtifactError(err.path, err.problem, None, fix=fix) from None
     return frame
+
+
+def check_recording(path, study: Mapping | None = None):
+    """Refuse a run's ``recording.rrd`` that is empty, not a rerun recording, or not the size its
+    run's ``summary.json`` (beside it, checked with ``study``) records (cut short, or another run's)."""
+    name = "rerun recording"
+    p = _exists(path, name, RUN_REDO)
+    head = _head(p, 4)
+    if head != b"RRF2":
+        raise ArtifactError(p, f"not a {name} (it holds {_what_is(head)})", RUN_REDO)
+    summary = p.parent / "summary.json"
+    if not summary.is_file():
+        return p
+    try:
+        data = _read_json(summary, "run summary", RUN_REDO)
+        record = data.get("provenance")
+        _check_record(summary, record, "tire_run", study, RUN_REDO, kinds=tuple(SUMMARY_KEYS))
+    except ArtifactError as err:
+        raise ArtifactError(p, f"its run's summary.json: {err.problem}", RUN_REDO) from None
+    want, have = record.get("recording_bytes"), p.stat().st_size
+    if want is not None and want != have:
+        raise ArtifactError(p, f"{have} bytes, its run's summary.json records {want} (cut short, or another "
+                               "run's)", RUN_REDO)
+    return p

@@ -119,10 +119,21 @@ def plate_timeseries(summary, n=40):
                          "load_N": np.full(n, summary["load_N"])})
 
 
-def write_run(directory: Path, summary: dict, series: pd.DataFrame):
+def run_kind(summary: dict) -> str:
+    return "tire_run" if "slip" in summary else "shear_run" if "normal_stress_nominal_Pa" in summary else "plate_run"
+
+
+def write_run(directory: Path, summary: dict, series: pd.DataFrame, cfg=None):
+    """A run directory as the rigs write it, with the summary's provenance record (the study
+    sections of ``cfg``, default: config/config.yaml's) and the time series' hash."""
+    from tiresnow import artifacts
+    from tiresnow.config import load_config
+
     directory.mkdir(parents=True, exist_ok=True)
-    (directory / "summary.json").write_text(json.dumps(summary))
     series.to_csv(directory / "timeseries.csv", index=False)
+    record = artifacts.provenance(run_kind(summary), cfg or load_config(),
+                                  timeseries_sha256=artifacts.file_sha256(directory / "timeseries.csv"))
+    (directory / "summary.json").write_text(json.dumps({**summary, "provenance": record}))
     from matplotlib.image import imsave
 
     from tiresnow.rigs.meshes import rounded_cylinder_mesh

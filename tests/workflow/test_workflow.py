@@ -14,6 +14,9 @@ import pandas as pd
 import pytest
 import yaml
 
+from tiresnow.artifacts import provenance
+from tiresnow.config import load_config
+
 from conftest import plate_summaries, plate_timeseries, shear_runs, tire_summaries, tire_timeseries, write_run
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -97,11 +100,13 @@ def synthetic_study(tmp_path_factory):
     (r / "dem" / "numba_warmup.json").write_text("{}")
     beds = r / "beds"
     beds.mkdir()
+    bed_record = provenance("bed_info", load_config())
     for name, info in [("plate_standard", {"deep": False, "repeat": None}), ("plate_deep", {"deep": True, "repeat": None}),
                        ("plate_tiredepth", {"deep": False, "repeat": None, "bed": "tiredepth"}),
                        *[(f"tire_rep{k}", {"deep": False, "repeat": k}) for k in range(2)]]:
         (beds / f"{name}.npz").write_bytes(b"synthetic")
-        (beds / f"{name}.json").write_text(json.dumps({**info, "bulk_density_kg_m3": 320.0}))
+        (beds / f"{name}.json").write_text(json.dumps({**info, "bulk_density_kg_m3": 320.0, "height_m": 0.2,
+                                                       "n_particles": 20000, "provenance": bed_record}))
     for s in plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000)):
         bed = "deep" if s["deep_bed"] else "standard"
         write_run(r / "plate" / bed / f"radius{token(s['radius_m'])}m_load{token(s['load_N'])}N", s, plate_timeseries(s))
@@ -111,14 +116,15 @@ def synthetic_study(tmp_path_factory):
                   plate_timeseries(s))
     (beds / "tire_deep.npz").write_bytes(b"synthetic")
     (beds / "tire_deep.json").write_text(json.dumps({"deep": True, "repeat": 0, "bulk_density_kg_m3": 320.0,
-                                                     "height_m": 0.24}))
+                                                     "height_m": 0.24, "n_particles": 40000, "provenance": bed_record}))
     (control,) = [c for c in tire_summaries(loads=(5000,), slips=(0.05,), repeats=1, seed=7)]
     write_run(r / "tire_control" / "deep" / "load5000N_slip0.05", control, tire_timeseries(control))
     for s in tire_summaries(loads=(3000, 4000, 5000), slips=(0.05, 0.1, 0.15), repeats=2,
                             unsteady={(4000.0, 0.1, 1)}):
         write_run(r / "tire" / f"load{token(s['load_N'])}N_slip{token(s['slip'])}_rep{s['repeat']}", s, tire_timeseries(s))
     (beds / "shear.npz").write_bytes(b"synthetic")
-    (beds / "shear.json").write_text(json.dumps({"rig": "shear", "bulk_density_kg_m3": 320.0}))
+    (beds / "shear.json").write_text(json.dumps({"rig": "shear", "bulk_density_kg_m3": 320.0, "height_m": 0.1,
+                                                 "n_particles": 1400, "provenance": bed_record}))
     for s, ts in shear_runs(sigmas=(25e3, 50e3, 100e3, 150e3)):
         write_run(r / "shear" / f"sigma{token(s['normal_stress_nominal_Pa'])}Pa", s, ts)
     dry = snakemake("-n", "--cores", "2", "--configfile", "synthetic.yaml", cwd=work)

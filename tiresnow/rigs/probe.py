@@ -102,16 +102,18 @@ def finish_run(out_dir, probe, columns, summary, title="", *, cfg=None, kind=Non
     With ``cfg`` and ``kind`` ('tire_run', ...) the summary gains its ``provenance`` record
     (:func:`tiresnow.artifacts.provenance`, with the time series' SHA-256), also in ``summary``."""
     io.write_csv(out_dir / "timeseries.csv", columns)
-    if cfg is not None:
-        from tiresnow import artifacts
-
-        summary["provenance"] = artifacts.provenance(
-            kind, cfg, timeseries_sha256=artifacts.file_sha256(out_dir / "timeseries.csv"))
     if probe.recorder is not None:
         probe.recorder.close()
         io.finish_recording(*probe.recording_paths)
     if probe.sim is not None:
         write_run_snapshot(out_dir / "snapshot.png", probe, title)
+    if cfg is not None:
+        from tiresnow import artifacts
+
+        rrd = out_dir / "recording.rrd"
+        sizes = {"recording_bytes": rrd.stat().st_size} if probe.recorder is not None and rrd.is_file() else {}
+        summary["provenance"] = artifacts.provenance(
+            kind, cfg, timeseries_sha256=artifacts.file_sha256(out_dir / "timeseries.csv"), **sizes)
     for stale in out_dir.glob(".*.tmp-*"):  # a killed earlier attempt's temporaries (ours are renamed)
         stale.unlink(missing_ok=True)
     io.write_json(out_dir / "summary.json", summary)
