@@ -1,12 +1,14 @@
 """``tiresnow`` command line: run one experiment outside Snakemake, open a recording.
 
-    tiresnow plate --radius 0.1 --load 3000 --out DIR [--config FILE ...] [--deep]
-    tiresnow tire  --load 4000 --slip 0.10 --seed 3 --out DIR [--config FILE ...]
+    tiresnow plate --radius 0.1 --load 3000 --out DIR [--config FILE ...] [--deep] [--bed BED.npz]
+    tiresnow tire  --load 4000 --slip 0.10 --seed 3 --out DIR [--config FILE ...] [--bed BED.npz]
     tiresnow view  RUN_DIR [--web [--port 9090] [--grpc-port 9876]]
     tiresnow warmup
 
 Same code path as the workflow (``tiresnow.rigs``). Configs are merged left to right over
-``config/config.yaml``'s schema defaults. Bad arguments or config: one line on stderr, exit 2.
+``config/config.yaml``'s schema defaults. Bad arguments or config, or a damaged or foreign file
+(a ``--bed``, a run directory's summary or recording; :mod:`tiresnow.artifacts`): one line on
+stderr, exit 2.
 """
 
 from __future__ import annotations
@@ -79,11 +81,13 @@ def parser():
     p.add_argument("--load", type=_positive("--load"), required=True, help="dead load [N]")
     p.add_argument("--deep", action="store_true", help="on a bed twice as deep (floor control)")
     p.add_argument("--out", type=Path, required=True, help="run directory")
+    p.add_argument("--bed", type=Path, help="a packed plate bed (results/<run>/beds/plate_*.npz) instead of packing one")
     t = sub.add_parser("tire", parents=[common], help="one tire test")
     t.add_argument("--load", type=_positive("--load"), required=True, help="vertical load Fz [N]")
     t.add_argument("--slip", type=_slip, required=True, help="slip ratio s = (wR - v)/v")
     t.add_argument("--seed", type=_nonneg_int, default=0, help="replicate index (bed seed offset)")
     t.add_argument("--out", type=Path, required=True, help="run directory")
+    t.add_argument("--bed", type=Path, help="a packed tire bed (results/<run>/beds/tire_rep*.npz) instead of packing one")
     v = sub.add_parser("view", help="open a run's recording in the rerun viewer (127.0.0.1 only)")
     v.add_argument("run_dir", type=Path)
     v.add_argument("--web", action="store_true",
@@ -109,14 +113,29 @@ def _fail(message):
     return 2
 
 
+def _bed(path, cfg, rig):
+    """The bed in ``path`` (None: none given), refused in one line when damaged or not of ``cfg``."""
+    if path is None:
+        return None
+    from tiresnow.artifacts import read_bed, study_hashes
+
+    return read_bed(path, study_hashes(cfg), rig=rig)
+
+
 def main(argv=None):
     args = parser().parse_args(argv)
     if args.command == "view":
+        from tiresnow.artifacts import check_recording, read_summary
         from tiresnow.rigs import view
+        from tiresnow.rigs.recording import find_rrd
 
         try:
-            return view(args.run_dir, web=args.web, web_port=args.port, grpc_port=args.grpc_port)
-        except (FileNotFoundError, ValueError) as exc:
+            rrd = find_rrd(args.run_dir)
+            if (rrd.parent / "summary.json").is_file():
+                read_summary(rrd.parent / "summary.json", None)
+            check_recording(rrd)
+            return view(rrd, web=args.web, web_port=args.port, grpc_port=args.grpc_port)
+        except (FileNotFoundError, ValueError) as exc:  # ArtifactError is a ValueError
             return _fail(str(exc))
     from tiresnow import rigs
 
@@ -131,7 +150,7 @@ def main(argv=None):
 
             check_plate_args(cfg, args.radius, args.load)
             rigs.check_fidelity(cfg, ("plate",))
-            bed = rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
+            bed = _bed(args.bed, cfg, "plate") or rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
             summary = rigs.run_plate_test(cfg, bed, args.radius, args.load, args.out, progress=not args.quiet)
         else:
             if args.seed >= cfg["tire_test"]["repeats"]:
@@ -140,12 +159,12 @@ def main(argv=None):
 
             check_tire_args(args.load, args.slip)
             rigs.check_fidelity(cfg, ("tire",))
-            bed = rigs.make_tire_bed(cfg, args.seed, progress=progress)
+            bed = _bed(args.bed, cfg, "tire") or rigs.make_tire_bed(cfg, args.seed, progress=progress)
             summary = rigs.run_tire_test(cfg, bed, args.load, args.slip, args.seed, args.out,
                                          progress=not args.quiet)
     except ValueError as exc:
         return _fail(str(exc))
-    for key in sorted(summary):
+    for key in sorted(k for k in summary if k != "provenance"):
         print(f"{key:28s} {summary[key]}")
     print(f"{'picture (last frame)':28s} {args.out / 'snapshot.png'}")
     return 0
