@@ -34,9 +34,10 @@ with the study's own (:func:`study_hashes`). Where the record lives:
 A file written before these records existed has none and is refused like a foreign one.
 
 Library code: no Snakemake import. The workflow's scripts turn an :class:`ArtifactError` into one
-line on stderr and in the rule's log, delete the refused file when the workflow made it (under
-``results/``), so that the next run of the same command redoes exactly that job, and fail the job
-(``workflow/scripts/_helpers.py``); the CLI prints the line and exits 2.
+line on stderr and in the rule's log whose fix is Snakemake's ``-R <file>`` (rerun the job that
+made it and every job after it), and fail the job (``workflow/scripts/_helpers.py``); the refused
+file is left in place, so a plain rerun refuses it again rather than going on without it. The CLI
+prints the line and exits 2.
 """
 
 from __future__ import annotations
@@ -81,9 +82,10 @@ class ArtifactError(ValueError):
         self.fix = fix or f"delete it and rerun to {redo}"
         super().__init__(f"{path}: {problem}; {self.fix}")
 
-    def after_delete(self) -> str:
-        """The line once the workflow has deleted the file itself."""
-        return f"{self.path}: {self.problem}; deleted it: run the same command again to {self.redo}"
+    def in_workflow(self) -> str:
+        """The line in a workflow job: the fix is Snakemake's ``-R`` (``--forcerun``) on the file,
+        which reruns the job that made it and every job after it."""
+        return f"{self.path}: {self.problem}; to {self.redo} and all that was made from it, add -R {self.path} to the same snakemake command"
 
 
 # ------------------------------------------------------------------------------------ provenance

@@ -64,7 +64,7 @@ def shear_runs(sigmas=(25e3, 50e3, 100e3), *, seed=0, noise=0.02, n=120, box=0.2
                 "normal_force_N": sigma * area, "area_m2": area, "shear_stress_Pa": tau, "normal_stress_Pa": sigma,
                 "dilation_m": 1e-3 * u / travel}
         summary = {"normal_stress_nominal_Pa": sig, **shear_curve_summary(cols, 0.2, travel),
-                   "bonds_broken": 10, "bonds_total": 4000, "n_particles": 1400, "wall_time_s": 40.0}
+                   "bonds_broken": 10, "bonds_total": 4000, "n_particles": 1400, "sim_time_s": 1.2, "wall_time_s": 40.0}
         out.append((summary, pd.DataFrame(cols)))
     return out
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -229,3 +230,40 @@ def test_atomic_write_leaves_nothing_on_failure(tmp_path):
     assert list(tmp_path.iterdir()) == []
     write_json(target, {"a": float("nan")})
     assert json.loads(target.read_text()) == {"a": None}
+
+
+def test_a_damaged_summary_fails_its_reader_in_one_line_and_only_its_run_is_redone(synthetic_study, tmp_path):
+    """A tire run's summary.json cut short in a finished study: collect_tire_runs fails with one
+    line naming it and the fix (no traceback, no outputs); the fix (-R on the file) redoes that run
+    alone and what was made from it (dry run: one tire_run, no other DEM job). (A plain rerun
+    would not: Snakemake does not remake the collected table while the study's later outputs exist.)"""
+    work0, r0, _ = synthetic_study
+    work = tmp_path / "study"
+    shutil.copytree(work0, work, symlinks=True)
+    r = work / r0.relative_to(work0)
+    run = r / "tire" / "load4000N_slip0.1_rep0"
+    drop = r / "tire_drops" / "load4000N_rep0.npz"  # the run's shared drop, older than the run (as in a real study)
+    drop.parent.mkdir()
+    drop.write_bytes(b"synthetic")
+    first = min(f.stat().st_mtime for f in (r / "tire").glob("load4000N_*_rep0/*"))
+    t = 0.5 * ((r / "beds" / "tire_rep0.npz").stat().st_mtime + first)  # after its bed, before its runs
+    os.utime(drop, (t, t))
+    bad = run / "summary.json"
+    bad.write_text(bad.read_text()[:300])
+    rel = bad.relative_to(work)
+    fix = f"; to redo that run and all that was made from it, add -R {rel} to the same snakemake command"
+    proc = snakemake("--cores", "1", "--configfile", "synthetic.yaml", cwd=work, check=False)
+    assert proc.returncode != 0
+    err = proc.stdout + proc.stderr
+    lines = [ln for ln in err.splitlines() if ln.startswith("tiresnow: error:")]
+    assert len(lines) == 1, err
+    assert lines[0].startswith(f"tiresnow: error: {rel}: not a complete tire run summary (JSON cut short"), lines
+    assert lines[0].endswith(fix), lines
+    assert "Traceback" not in err
+    assert bad.exists() and not (r / "tire" / "steady_state.csv").exists()
+    log = (r / "logs" / "collect_tire_runs.log").read_text()
+    assert "not a complete tire run summary" in log and "Traceback" not in log
+    dry = snakemake("-n", "--cores", "1", "-R", str(rel), "--configfile", "synthetic.yaml", cwd=work)
+    counts = job_counts(dry.stdout + dry.stderr)
+    assert counts.get("tire_run") == 1 and not (DEM_RULES - {"tire_run"}) & set(counts), counts
+    assert f"output: {run.relative_to(work)}/summary.json" in dry.stdout + dry.stderr

@@ -133,7 +133,7 @@ def logged(snakemake):
 # ------------------------------------------------------------------- damaged and foreign inputs
 
 DEBUG = os.environ.get("TIRESNOW_DEBUG", "") not in ("", "0")
-"""TIRESNOW_DEBUG=1: a refused file fails the job with the full traceback, and is not deleted."""
+"""TIRESNOW_DEBUG=1: a refused file fails the job with the full traceback."""
 
 
 def _is_refusal(err) -> bool:
@@ -152,16 +152,14 @@ def _workflow_made(path) -> bool:
 
 
 def refuse(snakemake, err, logger):
-    """A refused input (:class:`tiresnow.artifacts.ArtifactError`): delete it when the workflow made
-    it and it is one of this job's inputs (so that the next run of the same command remakes it
-    and redoes exactly the jobs that read it), delete this job's outputs, write one line to the
-    rule's log and to stderr, and end the job with exit status 1 (no traceback)."""
+    """A refused input (:class:`tiresnow.artifacts.ArtifactError`): one line in the rule's log
+    and on stderr, this job's outputs deleted, exit status 1, no traceback. For a workflow-made
+    input the fix is Snakemake's ``-R <file>``: it reruns the job that made the file and every job
+    after it. The file itself is left as it is: deleting it would let a plain rerun go on without
+    it (Snakemake does not remake a missing intermediate file whose consumers' outputs exist)."""
     path = Path(err.path)
     inputs = {Path(str(f)).resolve() for f in snakemake.input}
-    line = str(err)
-    if path.resolve() in inputs and _workflow_made(path) and path.is_file():
-        path.unlink()
-        line = err.after_delete()
+    line = err.in_workflow() if path.resolve() in inputs and _workflow_made(path) else str(err)
     for out in snakemake.output:
         with contextlib.suppress(OSError):
             os.unlink(str(out))
