@@ -313,7 +313,7 @@ def _read_json(path, name, redo) -> dict:
         data = json.loads(text)
     except json.JSONDecodeError as err:
         if text.lstrip()[:1] in ("{", "["):
-            raise ArtifactError(p, f"not a complete {name} (JSON cut short or damaged: {err.msg} at line "
+            raise ArtifactError(p, f"not a complete {name} (JSON cut short or damaged: {err.msg}, line "
                                    f"{err.lineno} column {err.colno})", redo) from None
         raise ArtifactError(p, f"not a {name} (it holds {_what_is(raw[:8])}, not JSON)", redo) from None
     if not isinstance(data, dict):
