@@ -26,7 +26,10 @@ def _runs(root: Path) -> list[Path]:
 
 
 def _json(path: Path) -> dict:
-    return {k: v for k, v in json.loads(path.read_text()).items() if k not in TIMING_KEYS}
+    d = {k: v for k, v in json.loads(path.read_text()).items() if k not in TIMING_KEYS}
+    if isinstance(d.get("provenance"), dict):  # a recording's size varies by a few bytes between equal runs
+        d["provenance"] = {k: v for k, v in d["provenance"].items() if k != "recording_bytes"}
+    return d
 
 
 def _diff_dicts(a: dict, b: dict) -> list[str]:
