@@ -175,8 +175,19 @@ def _exists(path, name, redo):
     return p
 
 
-def _open_npz(path, name, redo) -> dict:
-    """Every array of an ``.npz`` (CRC-checked), or a one-line refusal."""
+class _Arrays(dict):
+    """The arrays of an ``.npz`` that were read, and ``files``: the names of all it holds."""
+
+    files: frozenset = frozenset()
+
+    def __contains__(self, key):
+        return key in self.files
+
+
+def _open_npz(path, name, redo, keys) -> _Arrays:
+    """The arrays ``keys`` of an ``.npz`` whose every member passes its CRC check (the others
+    are named, not loaded: a drop checkpoint's recording frames can be large), or a one-line
+    refusal."""
     p = _exists(path, name, redo)
     head = _head(p)
     if not head.startswith(b"PK"):
@@ -187,7 +198,9 @@ def _open_npz(path, name, redo) -> dict:
         if bad is not None:
             raise ArtifactError(p, f"a damaged {name} (bad checksum in {bad})", redo)
         with np.load(p, allow_pickle=False) as z:
-            return {k: z[k] for k in z.files}
+            out = _Arrays({k: z[k] for k in keys if k in z.files})
+            out.files = frozenset(z.files)
+            return out
     except ArtifactError:
         raise
     except zipfile.BadZipFile as err:
@@ -229,7 +242,7 @@ def read_bed(path, study: Mapping | None = None, rig: str | None = None):
     from tiresnow.dem.packing import load_bed
 
     name = "bed file"
-    arrays = _open_npz(path, name, BED_REDO)
+    arrays = _open_npz(path, name, BED_REDO, ("positions", "radii", "bond_pairs", "meta", "provenance_json"))
     p = Path(path)
     if "positions" not in arrays and "format_version" in arrays:
         raise ArtifactError(p, "a DEM checkpoint, not a bed file", BED_REDO)
@@ -269,7 +282,8 @@ def check_drop(path, meta: Mapping):
     from tiresnow.dem import checkpoint
 
     name = "checkpoint"
-    arrays = _open_npz(path, name, CHECKPOINT_REDO)
+    arrays = _open_npz(path, name, CHECKPOINT_REDO, ("format_version", "meta_json", "p_positions", "p_velocities",
+                                                     "p_radii", "s_time", "dt"))
     p = Path(path)
     if "format_version" not in arrays or "meta_json" not in arrays:
         held = "a bed file" if "positions" in arrays else "another .npz"
