@@ -85,7 +85,9 @@ def test_a_run_from_the_shared_drop_equals_a_run_that_drops_itself_to_the_bit(cf
     b = pd.read_csv(tmp_path / "run" / "timeseries.csv")
     assert a.shape == b.shape and a.equals(b)
     for key, value in s.items():
-        if key != "wall_time_s":
+        if key == "provenance":  # the same record, but for the recording's size (it holds the replayed drop frames)
+            assert {**s2[key], "recording_bytes": 0} == {**value, "recording_bytes": 0}
+        elif key != "wall_time_s":
             assert s2[key] == value or (value != value and s2[key] != s2[key]), key
     ra, rb = summarize_rrd(d / "recording.rrd"), summarize_rrd(tmp_path / "run" / "recording.rrd")
     assert ra["frames"] == rb["frames"] and ra["entities"] == rb["entities"]
