@@ -267,3 +267,37 @@ def test_a_damaged_summary_fails_its_reader_in_one_line_and_only_its_run_is_redo
     counts = job_counts(dry.stdout + dry.stderr)
     assert counts.get("tire_run") == 1 and not (DEM_RULES - {"tire_run"}) & set(counts), counts
     assert f"output: {run.relative_to(work)}/summary.json" in dry.stdout + dry.stderr
+
+
+def test_a_refusal_in_a_script_is_one_line_in_the_log_and_on_stderr(tmp_path, monkeypatch, capfd):
+    """workflow/scripts/_helpers.logged: an ArtifactError ends the job with exit status 1, one line
+    in the rule's log and on stderr, its outputs removed; TIRESNOW_DEBUG=1 re-raises it instead."""
+    import sys
+    from types import SimpleNamespace
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import _helpers
+
+    from tiresnow.artifacts import ArtifactError, read_summary
+
+    monkeypatch.chdir(tmp_path)
+    bad = tmp_path / "results" / "x" / "summary.json"
+    bad.parent.mkdir(parents=True)
+    bad.write_text('{"load_N": 3')
+    out = tmp_path / "results" / "table.csv"
+    job = SimpleNamespace(log=[str(tmp_path / "job.log")], input=[str(bad)], output=[str(out)], rule="collect_tire_runs")
+    for debug in (False, True):
+        monkeypatch.setattr(_helpers, "DEBUG", debug)
+        out.write_text("half")
+        with pytest.raises(ArtifactError if debug else SystemExit) as info:
+            with _helpers.logged(job):
+                read_summary(bad, "tire_run")
+        if not debug:
+            assert info.value.code == 1 and not out.exists()
+            err = capfd.readouterr().err.strip()
+            assert err == (f"tiresnow: error: {bad}: not a complete tire run summary (JSON cut short or damaged: "
+                           f"Expecting ',' delimiter, line 1 column 13); to redo that run and all that was made from "
+                           f"it, add -R {bad} to the same snakemake command"), err
+            log = (tmp_path / "job.log").read_text()
+            assert log.count("\n") == 1 and "Traceback" not in log
+    assert "Traceback" in (tmp_path / "job.log").read_text()  # the debug run logs the traceback
