@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -13,6 +14,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
+
+from tiresnow.artifacts import provenance
+from tiresnow.config import load_config
 
 from conftest import plate_summaries, plate_timeseries, shear_runs, tire_summaries, tire_timeseries, write_run
 
@@ -97,11 +101,13 @@ def synthetic_study(tmp_path_factory):
     (r / "dem" / "numba_warmup.json").write_text("{}")
     beds = r / "beds"
     beds.mkdir()
+    bed_record = provenance("bed_info", load_config())
     for name, info in [("plate_standard", {"deep": False, "repeat": None}), ("plate_deep", {"deep": True, "repeat": None}),
                        ("plate_tiredepth", {"deep": False, "repeat": None, "bed": "tiredepth"}),
                        *[(f"tire_rep{k}", {"deep": False, "repeat": k}) for k in range(2)]]:
         (beds / f"{name}.npz").write_bytes(b"synthetic")
-        (beds / f"{name}.json").write_text(json.dumps({**info, "bulk_density_kg_m3": 320.0}))
+        (beds / f"{name}.json").write_text(json.dumps({**info, "bulk_density_kg_m3": 320.0, "height_m": 0.2,
+                                                       "n_particles": 20000, "provenance": bed_record}))
     for s in plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000)):
         bed = "deep" if s["deep_bed"] else "standard"
         write_run(r / "plate" / bed / f"radius{token(s['radius_m'])}m_load{token(s['load_N'])}N", s, plate_timeseries(s))
@@ -111,14 +117,15 @@ def synthetic_study(tmp_path_factory):
                   plate_timeseries(s))
     (beds / "tire_deep.npz").write_bytes(b"synthetic")
     (beds / "tire_deep.json").write_text(json.dumps({"deep": True, "repeat": 0, "bulk_density_kg_m3": 320.0,
-                                                     "height_m": 0.24}))
+                                                     "height_m": 0.24, "n_particles": 40000, "provenance": bed_record}))
     (control,) = [c for c in tire_summaries(loads=(5000,), slips=(0.05,), repeats=1, seed=7)]
     write_run(r / "tire_control" / "deep" / "load5000N_slip0.05", control, tire_timeseries(control))
     for s in tire_summaries(loads=(3000, 4000, 5000), slips=(0.05, 0.1, 0.15), repeats=2,
                             unsteady={(4000.0, 0.1, 1)}):
         write_run(r / "tire" / f"load{token(s['load_N'])}N_slip{token(s['slip'])}_rep{s['repeat']}", s, tire_timeseries(s))
     (beds / "shear.npz").write_bytes(b"synthetic")
-    (beds / "shear.json").write_text(json.dumps({"rig": "shear", "bulk_density_kg_m3": 320.0}))
+    (beds / "shear.json").write_text(json.dumps({"rig": "shear", "bulk_density_kg_m3": 320.0, "height_m": 0.1,
+                                                 "n_particles": 1400, "provenance": bed_record}))
     for s, ts in shear_runs(sigmas=(25e3, 50e3, 100e3, 150e3)):
         write_run(r / "shear" / f"sigma{token(s['normal_stress_nominal_Pa'])}Pa", s, ts)
     dry = snakemake("-n", "--cores", "2", "--configfile", "synthetic.yaml", cwd=work)
@@ -223,3 +230,74 @@ def test_atomic_write_leaves_nothing_on_failure(tmp_path):
     assert list(tmp_path.iterdir()) == []
     write_json(target, {"a": float("nan")})
     assert json.loads(target.read_text()) == {"a": None}
+
+
+def test_a_damaged_summary_fails_its_reader_in_one_line_and_only_its_run_is_redone(synthetic_study, tmp_path):
+    """A tire run's summary.json cut short in a finished study: collect_tire_runs fails with one
+    line naming it and the fix (no traceback, no outputs); the fix (-R on the file) redoes that run
+    alone and what was made from it (dry run: one tire_run, no other DEM job). (A plain rerun
+    would not: Snakemake does not remake the collected table while the study's later outputs exist.)"""
+    work0, r0, _ = synthetic_study
+    work = tmp_path / "study"
+    shutil.copytree(work0, work, symlinks=True)
+    r = work / r0.relative_to(work0)
+    run = r / "tire" / "load4000N_slip0.1_rep0"
+    drop = r / "tire_drops" / "load4000N_rep0.npz"  # the run's shared drop, older than the run (as in a real study)
+    drop.parent.mkdir()
+    drop.write_bytes(b"synthetic")
+    first = min(f.stat().st_mtime for f in (r / "tire").glob("load4000N_*_rep0/*"))
+    t = 0.5 * ((r / "beds" / "tire_rep0.npz").stat().st_mtime + first)  # after its bed, before its runs
+    os.utime(drop, (t, t))
+    bad = run / "summary.json"
+    bad.write_text(bad.read_text()[:300])
+    rel = bad.relative_to(work)
+    fix = f"; to redo that run and all that was made from it, add -R {rel} to the same snakemake command"
+    proc = snakemake("--cores", "1", "--configfile", "synthetic.yaml", cwd=work, check=False)
+    assert proc.returncode != 0
+    err = proc.stdout + proc.stderr
+    lines = [ln for ln in err.splitlines() if ln.startswith("tiresnow: error:")]
+    assert len(lines) == 1, err
+    assert lines[0].startswith(f"tiresnow: error: {rel}: not a complete tire run summary (JSON cut short"), lines
+    assert lines[0].endswith(fix), lines
+    assert "Traceback" not in err
+    assert bad.exists() and not (r / "tire" / "steady_state.csv").exists()
+    log = (r / "logs" / "collect_tire_runs.log").read_text()
+    assert "not a complete tire run summary" in log and "Traceback" not in log
+    dry = snakemake("-n", "--cores", "1", "-R", str(rel), "--configfile", "synthetic.yaml", cwd=work)
+    counts = job_counts(dry.stdout + dry.stderr)
+    assert counts.get("tire_run") == 1 and not (DEM_RULES - {"tire_run"}) & set(counts), counts
+    assert f"output: {run.relative_to(work)}/summary.json" in dry.stdout + dry.stderr
+
+
+def test_a_refusal_in_a_script_is_one_line_in_the_log_and_on_stderr(tmp_path, monkeypatch, capfd):
+    """workflow/scripts/_helpers.logged: an ArtifactError ends the job with exit status 1, one line
+    in the rule's log and on stderr, its outputs removed; TIRESNOW_DEBUG=1 re-raises it instead."""
+    import sys
+    from types import SimpleNamespace
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import _helpers
+
+    from tiresnow.artifacts import ArtifactError, read_summary
+
+    monkeypatch.chdir(tmp_path)
+    bad = tmp_path / "results" / "x" / "summary.json"
+    bad.parent.mkdir(parents=True)
+    bad.write_text('{"load_N": 3')
+    out = tmp_path / "results" / "table.csv"
+    job = SimpleNamespace(log=[str(tmp_path / "job.log")], input=[str(bad)], output=[str(out)], rule="collect_tire_runs")
+    for debug in (False, True):
+        monkeypatch.setattr(_helpers, "DEBUG", debug)
+        out.write_text("half")
+        with pytest.raises(ArtifactError if debug else SystemExit) as info:
+            with _helpers.logged(job):
+                read_summary(bad, "tire_run")
+        if not debug:
+            assert info.value.code == 1 and not out.exists()
+            err = capfd.readouterr().err.strip()
+            assert err == (f"tiresnow: error: {bad}: not a complete tire run summary (JSON cut short or damaged: "
+                           f"Expecting ',' delimiter, line 1 column 13); to redo that run and all that was made from "
+                           f"it, add -R {bad} to the same snakemake command"), err
+            log = (tmp_path / "job.log").read_text()
+            assert log.count("\n") == 1 and "Traceback" not in log
+    assert "Traceback" in (tmp_path / "job.log").read_text()  # the debug run logs the traceback
