@@ -195,6 +195,22 @@ properties:
             exclusiveMinimum: 0.0
             maximum: 1.0
             default: 0.002
+      base:
+        description: "How the bed is held on its floor (z = 0): frictional (the steel floor plane alone), rough (the grains touching the floor held fixed, their bonds to the rest removed), frozen (each grain touching the floor bonded to a fixed anchor below it with snow.bonds' law)."
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          kind:
+            description: "frictional | rough | frozen."
+            enum: [frictional, rough, frozen]
+            default: frictional
+          strength_Pa:
+            description: "Tensile = shear strength of a frozen base's bonds [Pa] (modulus, radius ratio, stiffness ratio, damping, compressive strength as snow.bonds)."
+            type: number
+            exclusiveMinimum: 0.0
+            maximum: 1.0e+10
+            default: 5.0e+5
 
   rubber:
     description: "Tire tread (a rigid body; its modulus enters the Hertz effective modulus E*)."

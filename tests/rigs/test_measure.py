@@ -89,3 +89,29 @@ def test_plate_zero_is_where_a_flat_plate_first_touches():
     assert plate_first_contact(pos, radii, (0.3, 0.3), 0.1) == pytest.approx(SURFACE + 0.003)
     assert plate_first_contact(pos, radii, (0.3, 0.3), 0.4) == pytest.approx(SURFACE + 0.01)
     assert math.isnan(plate_first_contact(pos, radii, (5.0, 5.0), 0.1))
+
+
+def test_bed_motion_reads_the_bottom_layers_slip_and_the_far_fields_speed():
+    """Synthetic bed (tire from x = 0.2 to 0.45, front 0.2 m, at 0.5 m at the end): bottom grains
+    (z < cut) slip -5 mm behind and +3 mm ahead; grains above, fixed spheres and a bottom grain
+    between the stretches move otherwise and must not count; the far field is read at the end."""
+    from tiresnow.rigs.measure import bed_motion
+
+    #             0      1      2      3      4     5      6      7     8      9
+    x = np.array([0.25, 0.35, 0.70, 0.80, 0.30, 0.30, 0.55, 0.95, 0.05, 0.10])
+    z = np.array([0.007, 0.008, 0.007, 0.008, 0.05, 0.007, 0.007, 0.05, 0.05, 0.007])
+    dx = np.array([-5e-3, -5e-3, 3e-3, 3e-3, 1e-2, 9.0, 1e-3, 0.0, 0.0, 0.0])
+    speed = np.array([0.004, 0, 0, 0.01, 0, 0, 0, 0.03, 0.002, 1.0])
+    free = np.ones(len(x), bool)
+    free[[5, 9]] = False
+    zero = np.zeros_like(x)
+    start = np.stack([x, zero, z], axis=1)
+    end = start + np.stack([dx, zero, zero], axis=1)
+    vel = np.stack([speed, zero, zero], axis=1)
+    m = bed_motion(start, end, vel, free, bottom_cut=0.0112, x_from=0.2, x_to=0.45, front=0.2, x_tire=0.5)
+    assert m["bottom_slip_behind_m"] == pytest.approx(-5e-3)
+    assert m["bottom_slip_ahead_m"] == pytest.approx(3e-3)
+    assert m["far_speed_ahead_m_s"] == pytest.approx(0.02)    # ending beyond 0.75 m: grains 3 and 7
+    assert m["far_speed_behind_m_s"] == pytest.approx(0.003)  # ending before 0.25 m: grains 0 and 8
+    none = bed_motion(start, end, vel, free, bottom_cut=0.001, x_from=0.2, x_to=0.45, front=0.2, x_tire=0.5)
+    assert math.isnan(none["bottom_slip_behind_m"]) and math.isnan(none["bottom_slip_ahead_m"])

@@ -34,6 +34,18 @@ def test_the_bed_passes_the_tire_load_to_its_walls(run):
     assert abs(s["sinkage_drift_m"]) < s["sinkage_drift_tolerance_m"]
 
 
+def test_the_summary_shows_whether_the_bed_slides_on_its_base(run, cfg):
+    """Every summary carries the base, the bottom layer's slip behind / ahead of the tire and the far
+    field's speed (tests/rigs/test_measure.py checks the reading); on the frictional floor the bed
+    under the tire is pushed back by the traction, and nothing is fixed or bonded to the floor."""
+    s, _ = run
+    assert s["base"] == "frictional" and s["base_fixed_spheres"] == 0 and s["base_bonds"] == 0
+    assert s["bottom_slip_behind_m"] < 0  # the traction pushes the snow under the tire backwards
+    for key in ("bottom_slip_ahead_m", "far_speed_ahead_m_s", "far_speed_behind_m_s"):
+        assert math.isfinite(s[key]), key
+    assert 0 <= s["far_speed_ahead_m_s"] < cfg["tire_test"]["speed_m_s"]
+
+
 def test_coefficients_are_the_forces_per_unit_load(run):
     s, _ = run
     # Fx = traction - motion resistance, by construction of the split; the coefficients follow

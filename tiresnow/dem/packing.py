@@ -48,6 +48,7 @@ class Bed:
     bond_model: BondModel | None = None
     seed: int = 0
     settle_time: float = 0.0   # simulated time spent settling [s]
+    base: dict | None = None   # the floor condition the bed is for (tiresnow.rigs.base; None: packed before bases)
 
     @property
     def n_particles(self):
@@ -90,7 +91,7 @@ class Bed:
         """Write the bed to ``path`` (npz with a JSON metadata record)."""
         meta = {"size": list(self.size), "height": self.height, "material": asdict(self.material),
                 "bond_model": None if self.bond_model is None else asdict(self.bond_model),
-                "seed": self.seed, "settle_time": self.settle_time}
+                "seed": self.seed, "settle_time": self.settle_time, "base": self.base}
         with open(path, "wb") as fh:
             np.savez_compressed(fh, positions=self.positions, radii=self.radii,
                                 bond_pairs=self.bond_pairs, meta=np.array(json.dumps(meta)))
@@ -104,7 +105,7 @@ def load_bed(path) -> Bed:
                    height=meta["height"], material=Material(**meta["material"]),
                    bond_pairs=data["bond_pairs"],
                    bond_model=None if meta["bond_model"] is None else BondModel(**meta["bond_model"]),
-                   seed=meta["seed"], settle_time=meta["settle_time"])
+                   seed=meta["seed"], settle_time=meta["settle_time"], base=meta.get("base"))
 
 
 def box_walls(sim, size, material=0, offset=(0.0, 0.0, 0.0)):

@@ -142,3 +142,36 @@ def overlap_summary(positions, radii, mask):
     if len(r) == 0:
         return {"overlap_ratio_p90": float("nan"), "overlap_ratio_max": float("nan")}
     return {"overlap_ratio_p90": float(np.percentile(r, 90)), "overlap_ratio_max": float(r.max())}
+
+
+FAR_FIELD_M = 0.25  # far field: grains more than this ahead of / behind the tire's centre
+
+
+def bed_motion(start, end, velocities, free, bottom_cut, x_from, x_to, front, x_tire, far=FAR_FIELD_M):
+    """Whether the bed slides on its base and how far the motion reaches, over a drive (SI):
+
+    * ``bottom_slip_behind_m`` / ``bottom_slip_ahead_m``: mean x-displacement from ``start`` to
+      ``end`` positions of the bottom layer (free grains whose centre starts below ``bottom_cut``)
+      under and behind the tire (starting at x in [x_from, x_to], the stretch driven over) and ahead of
+      it (starting at x >= x_to + ``front``, the contact's front half-length); NaN with no such grain;
+    * ``far_speed_ahead_m_s`` / ``far_speed_behind_m_s``: the median speed at the end of free grains
+      more than ``far`` ahead of / behind ``x_tire``; NaN with no such grain.
+
+    ``free`` masks the grains that may move (not the base's fixed spheres)."""
+    x0, z0 = start[:, 0], start[:, 2]
+    dx = end[:, 0] - x0
+    bottom = free & (z0 < bottom_cut)
+    behind = bottom & (x0 >= x_from) & (x0 <= x_to)
+    ahead = bottom & (x0 >= x_to + front)
+    speed = np.linalg.norm(velocities, axis=1)
+    x1 = end[:, 0]
+
+    def mean(a):
+        return float(dx[a].mean()) if a.any() else float("nan")
+
+    def median(a):
+        return float(np.median(speed[a])) if a.any() else float("nan")
+
+    return {"bottom_slip_behind_m": mean(behind), "bottom_slip_ahead_m": mean(ahead),
+            "far_speed_ahead_m_s": median(free & (x1 > x_tire + far)),
+            "far_speed_behind_m_s": median(free & (x1 < x_tire - far))}

@@ -37,6 +37,7 @@ import numpy as np
 
 import tiresnow.dem as dem
 
+from .base import Base, add_bed
 from .measure import overlap_summary, plate_first_contact
 from .probe import attach_probe, finish_run
 from .unload import applied_load, unload_plate
@@ -78,7 +79,7 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
     top = bed.height * 3 + 0.2
     sim = dem.Simulation(mats, interactions=inter, domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, top)),
                          **simulation_options(cfg))
-    bed.add_to(sim, material=SNOW, walls=False)
+    add_bed(sim, cfg, bed, SNOW)
     share = QUARTER if symmetric else 1.0
     side = SYMMETRY if symmetric else STEEL
     sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
@@ -165,6 +166,9 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
     c = sim.body(plate).position
     under = np.hypot(sim.positions[:, 0] - c[0], sim.positions[:, 1] - c[1]) < radius_m
     summary.update(overlap_summary(sim.positions, sim.radii, under))
+    base = Base.of(sim, cfg)
+    summary.update({"base": base.kind, "base_fixed_spheres": int(len(base.fixed)), "base_bonds": int(len(base.bonds)),
+                    "base_bonds_broken": base.broken(sim)})
     # the unload step (Wong's unloading modulus, tiresnow/rigs/unload.py), after the loaded state is measured
     summary.update(unload_plate(sim, cfg, plate, share, load_N, radius_m, probe, every, hold, sinkage,
                                 summary["contact_force_N"], equilibrium))

@@ -22,6 +22,8 @@ from tiresnow.dem import BondModel, Material
 from tiresnow.dem.packing import Bed, pack_bed
 from tiresnow.terramechanics import parse_tire_size
 
+from .base import with_base
+
 SNOW, RUBBER, STEEL, SYMMETRY = 0, 1, 2, 3
 
 PLATE_DIAMETERS = 10.0
@@ -159,6 +161,13 @@ def check_fidelity(cfg, which=("plate", "tire")):
 
 
 def _pack(cfg, size, depth, seed, progress=None) -> Bed:
+    """A bed packed on the frictional floor, recorded for the base of ``snow.base`` (which the rigs
+    apply when they build their simulation, :mod:`~tiresnow.rigs.base`)."""
+    s = cfg["snow"]
+    return with_base(_pack_grains(cfg, size, depth, seed, progress), cfg)
+
+
+def _pack_grains(cfg, size, depth, seed, progress=None) -> Bed:
     s = cfg["snow"]
     return pack_bed(size, depth, s["particle_radius_m"], snow_material(cfg), radius_spread=s["radius_spread"],
                     seed=seed, bond_model=bond_model(cfg), rolling_model=s["rolling_model"],

@@ -61,8 +61,9 @@ import tiresnow.dem as dem
 from tiresnow.config import config_hash
 from tiresnow.dem import checkpoint
 
-from .measure import (detect_steady, overlap_summary, rut_at_stations, rut_height, station_window,
+from .measure import (bed_motion, detect_steady, overlap_summary, rut_at_stations, rut_height, station_window,
                       steady_drift_tolerance, window_drift)
+from .base import Base, add_bed
 from .probe import attach_probe, finish_run
 from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, simulation_options, tire_geometry,
                    tire_symmetric)
@@ -113,7 +114,7 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
     sim = dem.Simulation(mats, interactions=inter,
                          domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, bed.height + 5.0)),  # room for ejecta
                          **simulation_options(cfg))
-    idx = bed.add_to(sim, material=SNOW, walls=False)
+    idx, _ = add_bed(sim, cfg, bed, SNOW)
     if rigid_bed:
         sim.fixed[idx] = True
     share = HALF if symmetric else 1.0
@@ -148,7 +149,7 @@ def _quantities(cfg, bed, sim, tire, share):
     surface = bed.surface_height
     grain = cfg["snow"]["particle_radius_m"]
     track = 0.5 * b - t["shoulder_radius_m"]  # the flat tread's half-width: the rut's floor, not its edges
-    weight = float(np.sum(sim.masses)) * 9.81  # the bed's own weight on its walls
+    weight = float(np.sum(sim.masses[~sim.fixed])) * 9.81  # the bed's own weight on its walls and fixed base
 
     def low(s):
         return s.body(tire).position[2] - r
@@ -319,10 +320,12 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     track = 0.5 * b - t["shoulder_radius_m"]  # the flat tread's half-width: the rut's floor, not its edges
     duration = _duration(cfg)
     quantities, low = _quantities(cfg, bed, sim, tire, share)
-    probe, _ = attach_probe(sim, cfg, out_dir, quantities, duration_s=duration, body=tire, body_name="tire",
-                            color=(40, 40, 40), label=_label(load_N, slip, repeat, progress))
+    probe, every = attach_probe(sim, cfg, out_dir, quantities, duration_s=duration, body=tire, body_name="tire",
+                                color=(40, 40, 40), label=_label(load_N, slip, repeat, progress))
     if drop is not None:
         _resume(sim, probe, drop, drop_meta(cfg, bed, load_N, repeat, rigid_bed, symmetric))
+    sim.run_steps(max(drop_steps(cfg, sim.dt, every) - sim.step_count, 0))  # the drop (a chunk boundary)
+    drive_pos, drive_x = sim.positions.copy(), float(sim.body(tire).position[0])
     sim.run_steps(int(round(duration / sim.dt)) - sim.step_count)  # = sim.run(duration) from t = 0
 
     cols = probe.columns()
@@ -383,14 +386,21 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     half_contact = math.sqrt(2.0 * r * h0 - h0 * h0)  # R sin(theta_f)
     under = (np.abs(sim.positions[:, 0] - c[0]) < half_contact) & (np.abs(sim.positions[:, 1] - c[1]) < 0.5 * b)
     summary.update(overlap_summary(sim.positions, sim.radii, under))
+    base = Base.of(sim, cfg)
+    summary.update({"base": base.kind, "base_fixed_spheres": int(len(base.fixed)), "base_bonds": int(len(base.bonds)),
+                    "base_bonds_broken": base.broken(sim)})
+    summary.update(bed_motion(drive_pos, sim.positions, sim.velocities, ~sim.fixed, base.bottom_cut(grain),
+                              drive_x, float(c[0]), half_contact, float(c[0])))
     finish_run(out_dir, probe, cols, summary)
     return summary
 
 
 def _wall_z(sim):
-    """Sum of the vertical forces the grains exert on the walls (planes) [N]."""
-    sim.plane_load(0)  # makes the wall loads current
-    return float(sim.wall_loads[: sim.wall_loads.shape[0] - len(sim.bodies), 2].sum())
+    """Sum of the vertical forces the grains exert on the walls (planes) and on the fixed spheres of
+    the base (a rough layer, a frozen base's anchors) [N]."""
+    sim.plane_load(0)  # makes the wall loads current (and the spheres' forces)
+    return float(sim.wall_loads[: sim.wall_loads.shape[0] - len(sim.bodies), 2].sum()
+                 + sim.forces[sim.fixed, 2].sum())
 
 
 def _std_name(key):

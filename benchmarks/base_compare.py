@@ -1,0 +1,146 @@
+"""The bed's base, measured: the same beds on several bases (``snow.base.kind``), tire and plate cells.
+
+Each bed is packed once (on the frictional floor, as every bed is) and run on each base in turn
+(:func:`tiresnow.rigs.base.with_base`), so the bases are compared on the same grains. One JSON line
+per run (the rig's whole summary plus ``cell``, ``base_kind``, ``bed``) is appended to ``--out``;
+``--table`` prints the side-by-side table of docs/calibration.md section 7 from such a file.
+
+    python benchmarks/base_compare.py --bases frictional frozen --repeat 0 \\
+        --tire 3000:0.05 --tire 5000:0.05 --plate 0.1:5000 --out base_compare.jsonl
+    python benchmarks/base_compare.py --table base_compare.jsonl
+
+One thread per run (``numba.set_num_threads(1)``), one run at a time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import tempfile
+import time
+from collections import defaultdict
+
+import numba
+
+from tiresnow.config import ConfigError, check_fidelity, load_config, merge
+from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
+from tiresnow.rigs.base import KINDS, with_base
+
+TIRE_KEYS = ("sinkage_m", "mu_eq", "net_traction_coefficient", "motion_resistance_N", "traction_N",
+             "longitudinal_force_N", "torque_Nm", "vertical_force_N", "support_force_N", "rebound_ratio",
+             "h1_m", "sinkage_drift_m", "steady", "bottom_slip_behind_m", "bottom_slip_ahead_m",
+             "far_speed_ahead_m_s", "far_speed_behind_m_s", "overlap_ratio_p90", "bonds_broken", "bonds_sintered",
+             "base_bonds_broken", "wall_time_s")
+PLATE_KEYS = ("sinkage_m", "equilibrium", "contact_force_N", "sinking_rate_m_s", "overlap_ratio_p90",
+              "bonds_broken", "bonds_sintered", "base_bonds_broken", "wall_time_s")
+
+
+def parse_pair(text):
+    a, sep, b = text.partition(":")
+    try:
+        return float(a), float(b)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected two numbers A:B") from None
+
+
+def _config(kind, overrides):
+    return load_config(overrides=merge(overrides, {"snow": {"base": {"kind": kind}}}))
+
+
+def _write(out, row):
+    with open(out, "a") as fh:
+        fh.write(json.dumps(row, default=float) + "\n")
+
+
+def measure(args, overrides):
+    cfgs = {k: _config(k, overrides) for k in args.bases}
+    first = cfgs[args.bases[0]]
+    check_fidelity(first)
+    numba.set_num_threads(1)
+    if args.tire:
+        t0 = time.perf_counter()
+        bed = make_tire_bed(first, args.repeat)
+        print(f"tire bed {args.repeat}: {bed.n_particles} grains [{time.perf_counter() - t0:.0f} s]", flush=True)
+        for load, slip in args.tire:
+            for kind, cfg in cfgs.items():
+                with tempfile.TemporaryDirectory() as d:
+                    s = run_tire_test(cfg, with_base(bed, cfg), load, slip, args.repeat, d, progress=False)
+                _write(args.out, dict(s, cell=f"tire {load:.0f} N s={slip:g}", base_kind=kind, bed=f"tire{args.repeat}"))
+                print(f"tire {load:.0f} N s={slip:g} rep {args.repeat} {kind}: h0 {s['sinkage_m'] * 1e3:.1f} mm "
+                      f"mu_eq {s['mu_eq']:.3f} net {s['net_traction_coefficient']:.3f} Rx {s['motion_resistance_N']:.0f} N "
+                      f"slip behind/ahead {s['bottom_slip_behind_m'] * 1e3:+.1f}/{s['bottom_slip_ahead_m'] * 1e3:+.1f} mm "
+                      f"far v {s['far_speed_ahead_m_s'] * 1e3:.1f}/{s['far_speed_behind_m_s'] * 1e3:.1f} mm/s "
+                      f"steady {s['steady']} [{s['wall_time_s']:.0f} s]", flush=True)
+    if args.plate:
+        t0 = time.perf_counter()
+        bed = make_plate_bed(first)
+        print(f"plate bed: {bed.n_particles} grains [{time.perf_counter() - t0:.0f} s]", flush=True)
+        for radius, load in args.plate:
+            for kind, cfg in cfgs.items():
+                with tempfile.TemporaryDirectory() as d:
+                    s = run_plate_test(cfg, with_base(bed, cfg), radius, load, d, progress=False)
+                _write(args.out, dict(s, cell=f"plate r={radius:g} m {load:.0f} N", base_kind=kind, bed="plate0"))
+                print(f"plate r={radius:g} m {load:.0f} N {kind}: z {s['sinkage_m'] * 1e3:.1f} mm at rest "
+                      f"{s['equilibrium']} [{s['wall_time_s']:.0f} s]", flush=True)
+
+
+def _fmt(key, v):
+    if isinstance(v, bool) or v is None:
+        return str(v)
+    if isinstance(v, str):
+        return v
+    if not math.isfinite(v):
+        return "nan"
+    if key.endswith("_m") or key.endswith("_m_s"):
+        return f"{v * 1e3:.1f}"  # mm, mm/s
+    if key.endswith("_N") or key.endswith("_Nm") or key.endswith("_s") or key.startswith("bonds") or key.startswith("base_b"):
+        return f"{v:.0f}"
+    return f"{v:.3f}"
+
+
+def table(path):
+    """Markdown: one row per (cell, bed, quantity), one column per base (lengths in mm, speeds in mm/s)."""
+    runs = defaultdict(dict)
+    for line in open(path):
+        r = json.loads(line)
+        runs[(r["cell"], r["bed"])][r["base_kind"]] = r
+    kinds = [k for k in KINDS if any(k in v for v in runs.values())]
+    print("| cell | bed | quantity | " + " | ".join(kinds) + " |")
+    print("|---|---|---|" + "---|" * len(kinds))
+    for (cell, bed), by in runs.items():
+        keys = PLATE_KEYS if cell.startswith("plate") else TIRE_KEYS
+        for key in keys:
+            vals = [_fmt(key, by[k].get(key, float("nan"))) if k in by else "–" for k in kinds]
+            unit = " [mm]" if key.endswith("_m") else " [mm/s]" if key.endswith("_m_s") else ""
+            print(f"| {cell} | {bed} | {key}{unit} | " + " | ".join(vals) + " |")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bases", nargs="+", choices=KINDS, default=["frictional", "frozen"])
+    ap.add_argument("--tire", type=parse_pair, action="append", default=[], metavar="LOAD_N:SLIP")
+    ap.add_argument("--plate", type=parse_pair, action="append", default=[], metavar="RADIUS_M:LOAD_N")
+    ap.add_argument("--repeat", type=int, default=0, help="tire bed of this repeat (seed tire_test.seed + repeat)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as benchmarks/snow_scan.py")
+    ap.add_argument("--out", default="base_compare.jsonl")
+    ap.add_argument("--table", metavar="JSONL", help="print the side-by-side table of this file and exit")
+    args = ap.parse_args(argv)
+    if args.table:
+        table(args.table)
+        return
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
+    from snow_scan import parse_set
+
+    overrides = {}
+    for s in args.set:
+        overrides = merge(overrides, parse_set(s))
+    try:
+        measure(args, overrides)
+    except (ConfigError, ValueError) as err:
+        sys.exit(f"base_compare: {err}")
+
+
+if __name__ == "__main__":
+    main()
