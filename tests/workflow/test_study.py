@@ -79,6 +79,15 @@ def test_steady_cells_exclude_unsteady_runs(runs, cells):
     assert c["sinkage_m_median"] == pytest.approx(used["sinkage_m"].median())
 
 
+def test_steady_cells_average_the_bed_motion_where_the_summaries_carry_it(runs):
+    assert "bottom_slip_behind_m" not in study.steady_cells(runs)  # older summaries: not required
+    moved = runs.assign(bottom_slip_behind_m=-1e-3 * runs["repeat"], far_speed_ahead_m_s=0.01)
+    c = study.steady_cells(moved)
+    assert c["bottom_slip_behind_m"].to_numpy() == pytest.approx(
+        [-1e-3 * g["repeat"].mean() for _, g in moved[moved["steady"]].groupby(["load_N", "slip"])])
+    assert c["far_speed_ahead_m_s"].to_numpy() == pytest.approx(0.01) and "far_speed_ahead_m_s_ci_lower" in c
+
+
 def test_compare_models(cells, calibration):
     soil = study.bekker_params(calibration)
     m = study.compare_models(cells, soil, radius=TIRE.unloaded_radius, width=TIRE.width)

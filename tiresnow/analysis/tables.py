@@ -27,7 +27,7 @@ from tiresnow import terramechanics as tm
 from .bekker_fit import fit_bekker_table
 from .model_errors import KEYS, cell_means
 
-__all__ = ["TIRE_QUANTITIES", "BED_KINDS", "plate_table", "calibrate_bekker", "bekker_params", "tire_table",
+__all__ = ["TIRE_QUANTITIES", "BED_MOTION_QUANTITIES", "BED_KINDS", "plate_table", "calibrate_bekker", "bekker_params", "tire_table",
            "steady_runs", "steady_cells", "rigid_mode_check", "bed_kind", "quoted_interval"]
 
 TIRE_QUANTITIES = (
@@ -36,6 +36,10 @@ TIRE_QUANTITIES = (
     "support_force_N", "sinkage_drift_m", "h1_m", "rebound_ratio",
 )
 """Per-run steady-state quantities averaged per (load, slip) cell."""
+
+BED_MOTION_QUANTITIES = ("bottom_slip_behind_m", "bottom_slip_ahead_m", "far_speed_ahead_m_s", "far_speed_behind_m_s")
+"""Whether the bed slid on its base (:func:`tiresnow.rigs.measure.bed_motion`): averaged per cell
+like the above where the summaries carry them (summaries written before they existed do not)."""
 
 BED_KINDS = ("standard", "deep", "tiredepth")
 """Plate beds: the paper's protocol bed (``standard``, repeats ``standard-r<k>``), the floor control
@@ -238,7 +242,7 @@ def steady_cells(runs: pd.DataFrame, *, confidence: float = 0.95) -> pd.DataFram
     used = steady_runs(runs)
     if used.empty:
         raise ValueError("no tire run reached steady state; nothing to average")
-    q = [c for c in TIRE_QUANTITIES if c in used]
+    q = [c for c in (*TIRE_QUANTITIES, *BED_MOTION_QUANTITIES) if c in used]
     cells = cell_means(used, quantities=q)
     g = used.groupby(list(KEYS), sort=True)
     med = g[q].median().add_suffix("_median").reset_index()

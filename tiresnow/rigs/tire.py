@@ -43,6 +43,14 @@ its drift ``sinkage_drift_m`` (and the bound ``sinkage_drift_tolerance_m``); ``s
 run where none was found (its statistics then cover the last ``steady_window_s`` and must not be
 read as a steady result).
 
+The bed's base (``snow.base``, :mod:`~tiresnow.rigs.base`) and whether the bed slid on it: the
+summary's ``bottom_slip_behind_m`` / ``bottom_slip_ahead_m`` are the mean x-displacement over the drive
+(from the end of the drop) of the bottom layer of free grains under and behind the tire / ahead of the
+contact, ``far_speed_ahead_m_s`` / ``far_speed_behind_m_s`` the median grain speed more than 0.25 m
+ahead of / behind the tire at the end (:func:`~tiresnow.rigs.measure.bed_motion`); ``base``,
+``base_fixed_spheres``, ``base_bonds``, ``base_bonds_broken`` describe the base. ``support_force_N``
+counts the load on the base's fixed spheres with the walls'.
+
 Contact-model check: ``overlap_ratio_p90`` / ``overlap_ratio_max`` are delta/R* of the grain
 contacts under the contact patch (|x - x_tire| < R sin theta_f, |y - y_tire| < B/2) at the end of
 the run (:func:`~tiresnow.rigs.measure.overlap_ratios`); Hertz assumes delta << R*.
