@@ -54,15 +54,32 @@ def _write(out, row):
         fh.write(json.dumps(row, default=float) + "\n")
 
 
+def _bed(args, name, make):
+    """The bed ``name`` packed by ``make()``, kept in ``--bed-dir`` (reused when its record matches)."""
+    from pathlib import Path
+
+    from tiresnow.dem.packing import load_bed
+
+    if args.bed_dir:
+        path = Path(args.bed_dir) / f"{name}.npz"
+        if path.exists():
+            return load_bed(path)
+    t0 = time.perf_counter()
+    bed = make()
+    print(f"{name}: {bed.n_particles} grains packed [{time.perf_counter() - t0:.0f} s]", flush=True)
+    if args.bed_dir:
+        Path(args.bed_dir).mkdir(parents=True, exist_ok=True)
+        bed.save(path)
+    return bed
+
+
 def measure(args, overrides):
     cfgs = {k: _config(k, overrides) for k in args.bases}
     first = cfgs[args.bases[0]]
     check_fidelity(first)
     numba.set_num_threads(1)
     if args.tire:
-        t0 = time.perf_counter()
-        bed = make_tire_bed(first, args.repeat)
-        print(f"tire bed {args.repeat}: {bed.n_particles} grains [{time.perf_counter() - t0:.0f} s]", flush=True)
+        bed = _bed(args, f"tire{args.repeat}", lambda: make_tire_bed(first, args.repeat))
         for load, slip in args.tire:
             for kind, cfg in cfgs.items():
                 with tempfile.TemporaryDirectory() as d:
@@ -74,9 +91,7 @@ def measure(args, overrides):
                       f"far v {s['far_speed_ahead_m_s'] * 1e3:.1f}/{s['far_speed_behind_m_s'] * 1e3:.1f} mm/s "
                       f"steady {s['steady']} [{s['wall_time_s']:.0f} s]", flush=True)
     if args.plate:
-        t0 = time.perf_counter()
-        bed = make_plate_bed(first)
-        print(f"plate bed: {bed.n_particles} grains [{time.perf_counter() - t0:.0f} s]", flush=True)
+        bed = _bed(args, "plate0", lambda: make_plate_bed(first))
         for radius, load in args.plate:
             for kind, cfg in cfgs.items():
                 with tempfile.TemporaryDirectory() as d:
@@ -117,6 +132,38 @@ def table(path):
             print(f"| {cell} | {bed} | {key}{unit} | " + " | ".join(vals) + " |")
 
 
+WIDE_TIRE = (("h0 [mm]", "sinkage_m"), ("μ_eq", "mu_eq"), ("net", "net_traction_coefficient"),
+             ("Rx [N]", "motion_resistance_N"), ("T [N m]", "torque_Nm"), ("Fz [N]", "vertical_force_N"),
+             ("support [N]", "support_force_N"), ("λ", "rebound_ratio"), ("steady", "steady"),
+             ("slip behind / ahead [mm]", ("bottom_slip_behind_m", "bottom_slip_ahead_m")),
+             ("far speed ahead / behind [mm/s]", ("far_speed_ahead_m_s", "far_speed_behind_m_s")),
+             ("δ/R* p90", "overlap_ratio_p90"), ("bonds broken / sintered", ("bonds_broken", "bonds_sintered")),
+             ("base bonds broken", "base_bonds_broken"), ("wall [s]", "wall_time_s"))
+WIDE_PLATE = (("z [mm]", "sinkage_m"), ("at rest", "equilibrium"), ("F [N]", "contact_force_N"),
+              ("δ/R* p90", "overlap_ratio_p90"), ("bonds broken / sintered", ("bonds_broken", "bonds_sintered")),
+              ("base bonds broken", "base_bonds_broken"), ("wall [s]", "wall_time_s"))
+
+
+ORDER = ("frictional", "frozen", "rough")
+
+
+def wide(path):
+    """Markdown: one row per run (cell, bed, base), the summary quantities as columns."""
+    rows = [json.loads(line) for line in open(path)]
+    for kind, cols in (("tire", WIDE_TIRE), ("plate", WIDE_PLATE)):
+        sel = sorted((r for r in rows if r["cell"].startswith(kind)),
+                     key=lambda r: (r["cell"], r["bed"], ORDER.index(r["base_kind"])))
+        if not sel:
+            continue
+        print("| cell | bed | base | " + " | ".join(c for c, _ in cols) + " |")
+        print("|---|---|---|" + "---|" * len(cols))
+        for r in sel:
+            vals = [" / ".join(_fmt(k, r.get(k, float("nan"))) for k in (key if isinstance(key, tuple) else (key,)))
+                    for _, key in cols]
+            print(f"| {r['cell']} | {r['bed']} | {r['base_kind']} | " + " | ".join(vals) + " |")
+        print()
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bases", nargs="+", choices=KINDS, default=["frictional", "frozen"])
@@ -125,10 +172,12 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=0, help="tire bed of this repeat (seed tire_test.seed + repeat)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="as benchmarks/snow_scan.py")
     ap.add_argument("--out", default="base_compare.jsonl")
+    ap.add_argument("--bed-dir", help="keep the packed beds here and reuse them (packed with the same config)")
     ap.add_argument("--table", metavar="JSONL", help="print the side-by-side table of this file and exit")
+    ap.add_argument("--wide", metavar="JSONL", help="print one row per run of this file and exit")
     args = ap.parse_args(argv)
-    if args.table:
-        table(args.table)
+    if args.table or args.wide:
+        table(args.table) if args.table else wide(args.wide)
         return
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
     from snow_scan import parse_set

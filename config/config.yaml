@@ -33,7 +33,7 @@ snow:                             # the DEM snow (grains + sintered bonds)
     radius_ratio: 0.8
     interval_s: 0.002             # how often pressed contacts are searched
   base:                           # how the bed is held on its floor at z = 0 (tiresnow/rigs/base.py; docs/calibration.md section 7)
-    kind: frictional              # frictional (steel floor, contact.snow_steel) | rough (grains on the floor held fixed) | frozen (grains on the floor bonded to it)
+    kind: frozen                  # frozen (grains on the floor bonded to it: a road snow cover) | rough (grains on the floor held fixed) | frictional (steel floor, contact.snow_steel)
     strength_Pa: 5.0e+5           # frozen: tensile = shear strength of the base bonds (law and stiffness as snow.bonds)
 
 rubber:                           # tire tread (rigid body; its modulus enters the Hertz E*)

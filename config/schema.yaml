@@ -204,7 +204,7 @@ properties:
           kind:
             description: "frictional | rough | frozen."
             enum: [frictional, rough, frozen]
-            default: frictional
+            default: frozen
           strength_Pa:
             description: "Tensile = shear strength of a frozen base's bonds [Pa] (modulus, radius ratio, stiffness ratio, damping, compressive strength as snow.bonds)."
             type: number

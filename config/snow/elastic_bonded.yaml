@@ -7,6 +7,7 @@
 run: elastic
 
 snow:
+  base: {kind: frictional}      # its beds rested on the steel floor (before snow.base existed)
   bonds:
     young_modulus_Pa: 1.5e+6
   pressure_sintering:

@@ -36,11 +36,13 @@ def test_the_bed_passes_the_tire_load_to_its_walls(run):
 
 def test_the_summary_shows_whether_the_bed_slides_on_its_base(run, cfg):
     """Every summary carries the base, the bottom layer's slip behind / ahead of the tire and the far
-    field's speed (tests/rigs/test_measure.py checks the reading); on the frictional floor the bed
-    under the tire is pushed back by the traction, and nothing is fixed or bonded to the floor."""
+    field's speed (tests/rigs/test_measure.py checks the reading); on the default frozen base one
+    anchor holds each grain on the floor, and the traction still pushes the snow under the tire
+    backwards (elastically: no base bond breaks at this load)."""
     s, _ = run
-    assert s["base"] == "frictional" and s["base_fixed_spheres"] == 0 and s["base_bonds"] == 0
-    assert s["bottom_slip_behind_m"] < 0  # the traction pushes the snow under the tire backwards
+    assert s["base"] == "frozen" and s["base_fixed_spheres"] == s["base_bonds"] > 0
+    assert s["base_bonds_broken"] == 0
+    assert s["bottom_slip_behind_m"] < 0
     for key in ("bottom_slip_ahead_m", "far_speed_ahead_m_s", "far_speed_behind_m_s"):
         assert math.isfinite(s[key]), key
     assert 0 <= s["far_speed_ahead_m_s"] < cfg["tire_test"]["speed_m_s"]
@@ -53,7 +55,9 @@ def test_coefficients_are_the_forces_per_unit_load(run):
     fz = s["vertical_force_N"]
     assert s["gross_thrust_coefficient"] == pytest.approx(s["traction_N"] / fz, rel=0.02)
     assert s["net_traction_coefficient"] == pytest.approx(s["longitudinal_force_N"] / fz, rel=0.05, abs=0.005)
-    assert s["motion_resistance_coefficient"] == pytest.approx(s["motion_resistance_N"] / fz, rel=0.02)
+    # (a window's mean of Rx/Fz against mean Rx / mean Fz: their gap is absolute, as for the net one;
+    # on the frozen base Rx is ~80 N here and the gap 0.0006, 2.2 % of it)
+    assert s["motion_resistance_coefficient"] == pytest.approx(s["motion_resistance_N"] / fz, rel=0.02, abs=0.002)
     assert s["net_traction_coefficient"] < s["gross_thrust_coefficient"]  # the snow resists: Rx > 0
 
 
