@@ -144,6 +144,32 @@ WIDE_PLATE = (("z [mm]", "sinkage_m"), ("at rest", "equilibrium"), ("F [N]", "co
               ("base bonds broken", "base_bonds_broken"), ("wall [s]", "wall_time_s"))
 
 
+def cost(bed_path, overlay, bases, steps=1000, reps=3):
+    """Seconds per ``steps`` tire steps (3 kN, 5 %) on the bed file ``bed_path`` for each base,
+    interleaved in one process (the fair comparison on a shared machine); medians printed."""
+    import numpy as np
+
+    from tiresnow.dem.packing import load_bed
+    from tiresnow.rigs.tire import build_tire_simulation
+
+    numba.set_num_threads(1)
+    paths = ["config/config.yaml", overlay] if overlay else []
+    bed = load_bed(bed_path)
+    sims, times = {}, {k: [] for k in bases}
+    for k in bases:
+        cfg = load_config(*paths, overrides={"dem": {"threads": 1}, "snow": {"base": {"kind": k}}})
+        sims[k], _, _ = build_tire_simulation(cfg, with_base(bed, cfg), 3000.0, 0.05)
+        sims[k].run_steps(200)  # compiled, lists built
+    for _ in range(reps):
+        for k, sim in sims.items():
+            t0 = time.perf_counter()
+            sim.run_steps(steps)
+            times[k].append(time.perf_counter() - t0)
+    for k, sim in sims.items():
+        print(f"{k}: {sim.n_particles} spheres, dt {sim.dt:.3e} s, {float(np.median(times[k])):.2f} s per {steps} steps "
+              f"(median of {[round(x, 2) for x in times[k]]})")
+
+
 ORDER = ("frictional", "frozen", "rough")
 
 
@@ -175,9 +201,14 @@ def main(argv=None):
     ap.add_argument("--bed-dir", help="keep the packed beds here and reuse them (packed with the same config)")
     ap.add_argument("--table", metavar="JSONL", help="print the side-by-side table of this file and exit")
     ap.add_argument("--wide", metavar="JSONL", help="print one row per run of this file and exit")
+    ap.add_argument("--cost", metavar="BED_NPZ", help="time the tire rig's steps on this bed for each of --bases")
+    ap.add_argument("--configfile", help="--cost: a config overlay the bed was packed with (e.g. config/test/smoke.yaml)")
     args = ap.parse_args(argv)
     if args.table or args.wide:
         table(args.table) if args.table else wide(args.wide)
+        return
+    if args.cost:
+        cost(args.cost, args.configfile, args.bases)
         return
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
     from snow_scan import parse_set
