@@ -4,6 +4,7 @@
 - :func:`run_tire_test`   tire driven over snow at a load and slip (from a shared :func:`drop_tire`
   checkpoint or dropping it itself), :mod:`~tiresnow.rigs.tire`
 - :func:`make_plate_bed`, :func:`make_tire_bed`  the configured snow beds, :mod:`~tiresnow.rigs.snow`
+- the bed's base on its floor (``snow.base``: frictional, rough, frozen), :mod:`~tiresnow.rigs.base`
 - :class:`RunRecorder`    rerun recording of a run, :mod:`~tiresnow.rigs.recording`
 - :func:`warmup`          compile every DEM kernel once (numba on-disk cache)
 
