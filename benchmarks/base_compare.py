@@ -33,7 +33,7 @@ TIRE_KEYS = ("sinkage_m", "mu_eq", "net_traction_coefficient", "motion_resistanc
              "h1_m", "sinkage_drift_m", "steady", "bottom_slip_behind_m", "bottom_slip_ahead_m",
              "far_speed_ahead_m_s", "far_speed_behind_m_s", "overlap_ratio_p90", "bonds_broken", "bonds_sintered",
              "base_bonds_broken", "wall_time_s")
-PLATE_KEYS = ("sinkage_m", "equilibrium", "contact_force_N", "sinking_rate_m_s", "overlap_ratio_p90",
+PLATE_KEYS = ("sinkage_m", "equilibrium", "contact_force_N", "unloading_modulus_Pa_m", "sinking_rate_m_s", "overlap_ratio_p90",
               "bonds_broken", "bonds_sintered", "base_bonds_broken", "wall_time_s")
 
 
@@ -108,6 +108,8 @@ def _fmt(key, v):
         return v
     if not math.isfinite(v):
         return "nan"
+    if key.endswith("_Pa_m"):
+        return f"{v / 1e6:.2f}"  # MPa/m
     if key.endswith("_m") or key.endswith("_m_s"):
         return f"{v * 1e3:.1f}"  # mm, mm/s
     if key.endswith("_N") or key.endswith("_Nm") or key.endswith("_s") or key.startswith("bonds") or key.startswith("base_b"):
@@ -140,6 +142,7 @@ WIDE_TIRE = (("h0 [mm]", "sinkage_m"), ("μ_eq", "mu_eq"), ("net", "net_traction
              ("δ/R* p90", "overlap_ratio_p90"), ("bonds broken / sintered", ("bonds_broken", "bonds_sintered")),
              ("base bonds broken", "base_bonds_broken"), ("wall [s]", "wall_time_s"))
 WIDE_PLATE = (("z [mm]", "sinkage_m"), ("at rest", "equilibrium"), ("F [N]", "contact_force_N"),
+              ("k_u [MPa/m]", "unloading_modulus_Pa_m"),
               ("δ/R* p90", "overlap_ratio_p90"), ("bonds broken / sintered", ("bonds_broken", "bonds_sintered")),
               ("base bonds broken", "base_bonds_broken"), ("wall [s]", "wall_time_s"))
 
