@@ -27,7 +27,8 @@ from tiresnow import terramechanics as tm
 from .bekker_fit import fit_bekker_table
 from .model_errors import KEYS, cell_means
 
-__all__ = ["TIRE_QUANTITIES", "BED_MOTION_QUANTITIES", "BED_KINDS", "plate_table", "calibrate_bekker", "bekker_params", "tire_table",
+__all__ = ["TIRE_QUANTITIES", "BED_MOTION_QUANTITIES",
+           "BED_KINDS", "plate_table", "calibrate_bekker", "bekker_params", "tire_table",
            "steady_runs", "steady_cells", "rigid_mode_check", "bed_kind", "quoted_interval"]
 
 TIRE_QUANTITIES = (
