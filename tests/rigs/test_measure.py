@@ -135,3 +135,29 @@ def test_a_plate_pressing_a_column_in_place_densifies_it_by_its_sinkage_ratio():
     q = (pos[:, 0] >= centre[0]) & (pos[:, 1] >= 0)
     rho_q = plate_density(pos[q] - (centre[0], 0, 0), m[q], (0.0, 0.0), a, h, area=math.pi * a * a / 4)
     assert rho_q == pytest.approx(rho0, rel=0.05)
+
+
+def test_bed_motion_reads_the_bottom_layers_slip_and_the_far_fields_speed():
+    """Synthetic bed (tire from x = 0.2 to 0.45, front 0.2 m, at 0.5 m at the end): bottom grains
+    (z < cut) slip -5 mm behind and +3 mm ahead; grains above, fixed spheres and a bottom grain
+    between the stretches move otherwise and must not count; the far field is read at the end."""
+    from tiresnow.rigs.measure import bed_motion
+
+    #             0      1      2      3      4     5      6      7     8      9
+    x = np.array([0.25, 0.35, 0.70, 0.80, 0.30, 0.30, 0.55, 0.95, 0.05, 0.10])
+    z = np.array([0.007, 0.008, 0.007, 0.008, 0.05, 0.007, 0.007, 0.05, 0.05, 0.007])
+    dx = np.array([-5e-3, -5e-3, 3e-3, 3e-3, 1e-2, 9.0, 1e-3, 0.0, 0.0, 0.0])
+    speed = np.array([0.004, 0, 0, 0.01, 0, 0, 0, 0.03, 0.002, 1.0])
+    free = np.ones(len(x), bool)
+    free[[5, 9]] = False
+    zero = np.zeros_like(x)
+    start = np.stack([x, zero, z], axis=1)
+    end = start + np.stack([dx, zero, zero], axis=1)
+    vel = np.stack([speed, zero, zero], axis=1)
+    m = bed_motion(start, end, vel, free, bottom_cut=0.0112, x_from=0.2, x_to=0.45, front=0.2, x_tire=0.5)
+    assert m["bottom_slip_behind_m"] == pytest.approx(-5e-3)
+    assert m["bottom_slip_ahead_m"] == pytest.approx(3e-3)
+    assert m["far_speed_ahead_m_s"] == pytest.approx(0.02)    # ending beyond 0.75 m: grains 3 and 7
+    assert m["far_speed_behind_m_s"] == pytest.approx(0.003)  # ending before 0.25 m: grains 0 and 8
+    none = bed_motion(start, end, vel, free, bottom_cut=0.001, x_from=0.2, x_to=0.45, front=0.2, x_tire=0.5)
+    assert math.isnan(none["bottom_slip_behind_m"]) and math.isnan(none["bottom_slip_ahead_m"])

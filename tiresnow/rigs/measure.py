@@ -152,8 +152,9 @@ def bulk_density(masses, inside, area, z_floor, z_top):
     footprint (``inside``, a mask) over the footprint ``area`` [m^2] times its height
     ``z_top - z_floor`` [m]. Counting whole grains by their centres is unbiased along a footprint's
     edge for a homogeneous bed (a grain cut off outside is balanced by one reaching in), and a
-    column from the floor to the snow's top holds every grain whose centre is in the footprint; NaN
-    for an empty or inverted column."""
+    column from the floor to the snow's top holds every grain whose centre is in the footprint (the
+    callers count only centres above the floor: a frozen base's anchor spheres below it are not
+    snow); NaN for an empty or inverted column."""
     height = float(z_top) - float(z_floor)
     if not (area > 0 and height > 0 and np.any(inside)):
         return float("nan")
@@ -172,7 +173,7 @@ def track_density(positions, radii, masses, x_lo, x_hi, track_half_width, bin_wi
     if not np.isfinite(top):
         return float("nan"), float("nan")
     x, y = positions[:, 0], positions[:, 1]
-    inside = (x > x_lo) & (x < x_hi) & (np.abs(y) < track_half_width)
+    inside = (x > x_lo) & (x < x_hi) & (np.abs(y) < track_half_width) & (positions[:, 2] > z_floor)
     area = (x_hi - x_lo) * halves * track_half_width
     return bulk_density(masses, inside, area, z_floor, top), float(top)
 
@@ -183,6 +184,39 @@ def plate_density(positions, masses, centre_xy, radius, z_top, *, z_floor=0.0, a
     ``area``: the footprint's area inside the simulated bed (a quarter of the disk on a quarter
     domain); the whole disk by default. When no grain leaves the column, the loaded density is the
     undisturbed one times (H - z_floor) / (H - z) for a sinkage z below the first contact H."""
-    inside = np.hypot(positions[:, 0] - centre_xy[0], positions[:, 1] - centre_xy[1]) < radius
+    inside = (np.hypot(positions[:, 0] - centre_xy[0], positions[:, 1] - centre_xy[1]) < radius) & (positions[:, 2] > z_floor)
     area = math.pi * radius * radius if area is None else area
     return bulk_density(masses, inside, area, z_floor, z_top)
+
+
+FAR_FIELD_M = 0.25  # far field: grains more than this ahead of / behind the tire's centre
+
+
+def bed_motion(start, end, velocities, free, bottom_cut, x_from, x_to, front, x_tire, far=FAR_FIELD_M):
+    """Whether the bed slides on its base and how far the motion reaches, over a drive (SI):
+
+    * ``bottom_slip_behind_m`` / ``bottom_slip_ahead_m``: mean x-displacement from ``start`` to
+      ``end`` positions of the bottom layer (free grains whose centre starts below ``bottom_cut``)
+      under and behind the tire (starting at x in [x_from, x_to], the stretch driven over) and ahead of
+      it (starting at x >= x_to + ``front``, the contact's front half-length); NaN with no such grain;
+    * ``far_speed_ahead_m_s`` / ``far_speed_behind_m_s``: the median speed at the end of free grains
+      more than ``far`` ahead of / behind ``x_tire``; NaN with no such grain.
+
+    ``free`` masks the grains that may move (not the base's fixed spheres)."""
+    x0, z0 = start[:, 0], start[:, 2]
+    dx = end[:, 0] - x0
+    bottom = free & (z0 < bottom_cut)
+    behind = bottom & (x0 >= x_from) & (x0 <= x_to)
+    ahead = bottom & (x0 >= x_to + front)
+    speed = np.linalg.norm(velocities, axis=1)
+    x1 = end[:, 0]
+
+    def mean(a):
+        return float(dx[a].mean()) if a.any() else float("nan")
+
+    def median(a):
+        return float(np.median(speed[a])) if a.any() else float("nan")
+
+    return {"bottom_slip_behind_m": mean(behind), "bottom_slip_ahead_m": mean(ahead),
+            "far_speed_ahead_m_s": median(free & (x1 > x_tire + far)),
+            "far_speed_behind_m_s": median(free & (x1 < x_tire - far))}
