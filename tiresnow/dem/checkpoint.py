@@ -27,7 +27,7 @@ FORMAT_VERSION = 1
 _PARTICLE = ("positions", "velocities", "angular_velocities", "forces", "torques", "external_forces", "radii",
              "masses", "materials_index", "fixed", "_pos_build")
 _BONDS = ("bonds_ij", "bonds_par", "bonds_state", "bonds_broken")
-_LISTS = ("start", "nbr", "hist", "rhist", "wstart", "wid", "whist", "wrhist")
+_LISTS = ("start", "nbr", "hist", "rhist", "wstart", "wid", "whist", "wrhist")  # Lists' first 8 (the rest: map_bonds)
 _BODY = ("pos", "rot", "axis", "vel", "omega", "pos_build", "axis_build")
 _SCALARS = ("time", "step_count", "n_rebuilds", "bonds_broken_total", "bonds_sintered_total")
 
@@ -106,8 +106,7 @@ def restore(path, sim, meta=None):
             raise CheckpointError(f"checkpoint {path}: dt = {float(z['dt']):.6e} s, the simulation's is {sim.dt:.6e} s")
         for k in _PARTICLE + _BONDS:
             setattr(sim, k, z[f"p_{k}" if k in _PARTICLE else f"bd_{k}"].copy())
-        sim._lists = tuple(z[f"l_{k}"].copy() for k in _LISTS)
-        sim._map_bonds()
+        sim._set_lists(*(z[f"l_{k}"].copy() for k in _LISTS))
         for k in _BODY:
             sim._b[k] = z[f"b_{k}"].copy()
         for k in _SCALARS:

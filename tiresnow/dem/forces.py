@@ -23,28 +23,29 @@ WALL_FIELDS = 12
 
 
 @njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
-def compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, material,
-                   start, nbr, hist, rhist,
-                   wstart, wid, whist, wrhist,
-                   p_point, p_normal, p_mat,
-                   b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
-                   bonds_ij, bonds_par, bonds_state, bonds_broken, pair_bond, orphans,
-                   e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
-                   rolling_model, eta_r, dt, f_buf, t_buf, wall_buf):
+def compute_forces(P, W, B, BD, L, T, rolling_model, eta_r, dt, f_buf, t_buf, wall_buf):
     """Add every contact and bond force to the per-chunk buffers (see module docstring).
 
+    Records (:mod:`tiresnow.dem.state`): ``P`` :class:`~tiresnow.dem.state.Particles`, ``W``
+    :class:`~tiresnow.dem.state.Planes`, ``B`` :class:`~tiresnow.dem.state.Bodies`, ``BD``
+    :class:`~tiresnow.dem.state.Bonds`, ``L`` :class:`~tiresnow.dem.state.Lists` (a bond is
+    evaluated where its pair is visited, with the contact's geometry and relative motion; the
+    orphans apart), ``T`` :class:`~tiresnow.dem.state.Table`; ``rolling_model`` (int),
+    ``eta_r`` [-], ``dt`` [s]; ``f_buf, t_buf`` (nt, N, 3), ``wall_buf`` (nt, P + B, 12).
     ``f_buf`` and ``t_buf`` must be zero on entry (the reductions leave them so).
-
-    Shapes: ``pos, vel, omega`` (N, 3); ``radius, mass, inv_mass`` (N,) (inv_mass 0: fixed);
-    ``material`` (N,) int;
-    ``start`` (N+1,) CSR offsets of the half neighbour list ``nbr`` (j > i) with histories
-    ``hist`` (K, 4), ``rhist`` (K, 3); ``wstart, wid, whist, wrhist`` the same for wall contacts (wall id
-    < P: plane, else body id + P); ``b_geom`` (B, 3) = radius, half-width, edge radius;
-    bonds as in :mod:`tiresnow.dem.bonds`, ``pair_bond, orphans`` their place in the list
-    (:func:`~tiresnow.dem.bonds.map_bonds`): a bond is evaluated where its pair is visited, with
-    the contact's geometry and relative motion; ``f_buf, t_buf`` (nt, N, 3); ``wall_buf`` (nt, P + B, 12).
     Returns the number of bonds broken during this call.
     """
+    # the fields as locals: the parallel loop below reads plain arrays
+    pos, vel, omega, radius, mass = P.pos, P.vel, P.omega, P.radius, P.mass
+    inv_mass, inv_inertia, material = P.inv_mass, P.inv_inertia, P.material
+    start, nbr, hist, rhist = L.start, L.nbr, L.hist, L.rhist
+    wstart, wid, whist, wrhist = L.wstart, L.wid, L.whist, L.wrhist
+    pair_bond, orphans = L.pair_bond, L.orphans
+    p_point, p_normal, p_mat = W.point, W.normal, W.mat
+    b_pos, b_axis, b_vel, b_omega, b_geom, b_mat = B.pos, B.axis, B.vel, B.omega, B.geom, B.mat
+    bonds_ij, bonds_par, bonds_state, bonds_broken = BD.ij, BD.par, BD.state, BD.broken
+    e_eff, g_eff, beta, mu, mu_r, coh = T.e_eff, T.g_eff, T.beta, T.mu, T.mu_r, T.coh
+    yield_p, sinter = T.yield_p, T.sinter
     n = pos.shape[0]
     nt = f_buf.shape[0]
     n_planes = p_point.shape[0]

@@ -28,6 +28,7 @@ from ._numba import FASTMATH, njit, prange
 from .bonds import map_bonds
 from .forces import compute_forces, sum_chunks, sum_walls
 from .neighbors import build_pair_list, build_wall_list
+from .state import Lists
 
 STATUS_OK = 0
 STATUS_NONFINITE = 1
@@ -51,29 +52,31 @@ def _table(times, values, count, t, c):
 
 
 @njit(fastmath=FASTMATH, cache=True, error_model="numpy")
-def _bodies_half_kick(t, half_dt, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
-                      b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, offset):
-    """Half-kick of the free DOFs; body b's contact loads are row ``offset + b`` of ``wall_out``."""
+def _bodies_half_kick(t, half_dt, gravity, B, wall_out, offset):
+    """Half-kick of the free DOFs of the :class:`~tiresnow.dem.state.Bodies` ``B``; body b's
+    contact loads are row ``offset + b`` of ``wall_out``."""
+    b_vel, b_omega, b_free = B.vel, B.omega, B.free
     for b in range(b_vel.shape[0]):
         for c in range(6):
             if b_free[b, c]:
-                load = _table(ld_t[b], ld_v[b], ld_n[b], t, c)
+                load = _table(B.ld_t[b], B.ld_v[b], B.ld_n[b], t, c)
                 if c < 3:
-                    f = wall_out[offset + b, c] + load - b_damping[b] * b_vel[b, c]
-                    acc = f * b_inv_mass[b]
-                    if b_gravity[b]:
+                    f = wall_out[offset + b, c] + load - B.damping[b] * b_vel[b, c]
+                    acc = f * B.inv_mass[b]
+                    if B.gravity[b]:
                         acc += gravity[c]
                     b_vel[b, c] += half_dt * acc
                 else:
-                    b_omega[b, c - 3] += half_dt * (wall_out[offset + b, c] + load) * b_inv_inertia[b, c - 3]
+                    b_omega[b, c - 3] += half_dt * (wall_out[offset + b, c] + load) * B.inv_inertia[b, c - 3]
 
 
 @njit(fastmath=FASTMATH, cache=True, error_model="numpy")
-def _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n):
+def _bodies_prescribe(t, B):
+    b_vel, b_omega, b_free = B.vel, B.omega, B.free
     for b in range(b_vel.shape[0]):
         for c in range(6):
             if not b_free[b, c]:
-                v = _table(vt_t[b], vt_v[b], vt_n[b], t, c)
+                v = _table(B.vt_t[b], B.vt_v[b], B.vt_n[b], t, c)
                 if c < 3:
                     b_vel[b, c] = v
                 else:
@@ -175,58 +178,55 @@ def _body_displacement(b_pos, b_axis, b_pos_build, b_axis_build, b_geom):
 
 
 @njit(cache=True)
-def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model, eta_r,
-            pos, vel, omega, force, torque, radius, mass, inv_mass, inv_inertia, material, pos_build, disp2, bad,
-            start, nbr, hist, rhist, wstart, wid, whist, wrhist,
-            p_point, p_normal, p_mat,
-            b_pos, b_rot, b_axis, b_vel, b_omega, b_geom, b_mat, b_inv_mass, b_inv_inertia, b_free,
-            b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, b_pos_build, b_axis_build,
-            bonds_ij, bonds_par, bonds_state, bonds_broken, pair_bond, orphans,
-            e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
-            f_buf, t_buf, wall_buf, wall_out, ext_force,
-            domain_lo, domain_hi, v_max, counters):
+def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
     """Run ``nsteps`` velocity-Verlet steps from time ``t0`` (see module docstring).
 
-    ``force, torque, wall_out`` must hold the loads at ``t0`` on entry and hold those at the
-    end time on return. Returns the (possibly rebuilt) lists ``(start, nbr, hist, rhist,
-    wstart, wid, whist, wrhist)`` and the bonds' places in them ``(pair_bond, orphans)``. ``counters`` (int64, 5): rebuilds, bonds broken, status,
+    Records (:mod:`tiresnow.dem.state`): ``prm`` :class:`~tiresnow.dem.state.Params`, ``P``
+    Particles, ``W`` Planes, ``B`` Bodies, ``BD`` Bonds, ``L`` Lists, ``T`` Table, ``S`` Scratch.
+    ``P.force, P.torque, S.wall_out`` must hold the loads at ``t0`` on entry and hold those at
+    the end time on return. Returns the lists, rebuilt or not (a new
+    :class:`~tiresnow.dem.state.Lists`). ``counters`` (int64, 5): rebuilds, bonds broken, status,
     offending particle, steps completed.
     """
+    dt = prm.dt
+    gravity = prm.gravity
     half = 0.5 * dt
-    rolling = rolling_model == 2
-    n_planes = p_point.shape[0]
+    rolling = prm.rolling_model == 2
+    n_planes = W.point.shape[0]
+    pos = P.pos
+    disp2 = S.disp2
+    bad = S.bad
+    wall_out = S.wall_out
     t = t0
     for step in range(nsteps):
-        _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
-                          b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
-        _bodies_prescribe(t + half, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)
-        _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, pos_build, disp2)
-        _bodies_drift(dt, b_pos, b_rot, b_vel, b_omega, b_axis)
+        _bodies_half_kick(t, half, gravity, B, wall_out, n_planes)
+        _bodies_prescribe(t + half, B)
+        _kick_drift(dt, gravity, pos, P.vel, P.omega, P.force, P.torque, P.inv_mass, P.inv_inertia,
+                    P.pos_build, disp2)
+        _bodies_drift(dt, B.pos, B.rot, B.vel, B.omega, B.axis)
         t = t0 + (step + 1) * dt
         dmax = math.sqrt(disp2.max()) if disp2.shape[0] > 0 else 0.0
-        if 2.0 * dmax > skin or dmax + _body_displacement(b_pos, b_axis, b_pos_build, b_axis_build, b_geom) > body_skin:
-            start, nbr, hist, rhist = build_pair_list(pos, radius, skin, rolling, start, nbr, hist, rhist)
-            wstart, wid, whist, wrhist = build_wall_list(pos, radius, skin, body_skin, rolling, p_point,
-                                                         p_normal, b_pos, b_axis, b_geom,
-                                                         wstart, wid, whist, wrhist)
-            pair_bond, orphans = map_bonds(start, nbr, bonds_ij, bonds_broken)
-            pos_build[:] = pos
-            b_pos_build[:] = b_pos
-            b_axis_build[:] = b_axis
+        if (2.0 * dmax > prm.skin
+                or dmax + _body_displacement(B.pos, B.axis, B.pos_build, B.axis_build, B.geom) > prm.body_skin):
+            start, nbr, hist, rhist = build_pair_list(pos, P.radius, prm.skin, rolling,
+                                                      L.start, L.nbr, L.hist, L.rhist)
+            wstart, wid, whist, wrhist = build_wall_list(pos, P.radius, prm.skin, prm.body_skin, rolling,
+                                                         W.point, W.normal, B.pos, B.axis, B.geom,
+                                                         L.wstart, L.wid, L.whist, L.wrhist)
+            pair_bond, orphans = map_bonds(start, nbr, BD.ij, BD.broken)
+            L = Lists(start, nbr, hist, rhist, wstart, wid, whist, wrhist, pair_bond, orphans)
+            P.pos_build[:] = pos
+            B.pos_build[:] = B.pos
+            B.axis_build[:] = B.axis
             counters[C_REBUILDS] += 1
-        counters[C_BROKEN] += compute_forces(pos, vel, omega, radius, mass, inv_mass, inv_inertia, material,
-                                             start, nbr, hist, rhist, wstart, wid, whist, wrhist,
-                                             p_point, p_normal, p_mat,
-                                             b_pos, b_axis, b_vel, b_omega, b_geom, b_mat,
-                                             bonds_ij, bonds_par, bonds_state, bonds_broken, pair_bond, orphans,
-                                             e_eff, g_eff, beta, mu, mu_r, coh, yield_p, sinter,
-                                             rolling_model, eta_r, dt, f_buf, t_buf, wall_buf)
-        nbad = _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force,
-                                  torque, inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad)
-        sum_walls(wall_buf, wall_out)
-        _bodies_half_kick(t, half, gravity, b_vel, b_omega, b_inv_mass, b_inv_inertia, b_free,
-                          b_gravity, b_damping, vt_t, vt_v, vt_n, ld_t, ld_v, ld_n, wall_out, n_planes)
-        _bodies_prescribe(t, b_vel, b_omega, b_free, vt_t, vt_v, vt_n)
+        counters[C_BROKEN] += compute_forces(P, W, B, BD, L, T, prm.rolling_model, prm.eta_r, dt,
+                                             S.f_buf, S.t_buf, S.wall_buf)
+        nbad = _reduce_kick_check(dt, gravity, prm.damp_factor, S.f_buf, S.t_buf, P.ext_force, P.vel, P.omega,
+                                  P.force, P.torque, P.inv_mass, P.inv_inertia, pos, prm.domain_lo,
+                                  prm.domain_hi, prm.v_max, bad)
+        sum_walls(S.wall_buf, wall_out)
+        _bodies_half_kick(t, half, gravity, B, wall_out, n_planes)
+        _bodies_prescribe(t, B)
         counters[C_STEPS] += 1
         if nbad > 0:
             for i in range(bad.shape[0]):
@@ -235,4 +235,4 @@ def advance(nsteps, dt, t0, gravity, damp_factor, skin, body_skin, rolling_model
                     counters[C_INDEX] = i
                     break
             break
-    return start, nbr, hist, rhist, wstart, wid, whist, wrhist, pair_bond, orphans
+    return L

@@ -39,6 +39,7 @@ from .forces import allocate_buffers, compute_forces, reduce_buffers
 from .materials import Material, contact_table
 from .neighbors import build_pair_list, build_wall_list, empty_lists, pad_start
 from .sintering import PressureSintering
+from .state import Bodies, Bonds, Lists, Particles, Planes, Scratch, Table, params
 
 __all__ = ["Simulation", "HealthError", "BodyView"]
 
@@ -158,8 +159,7 @@ class Simulation:
         self.bonds_state = np.zeros((0, 9))
         self.bonds_broken = np.zeros(0, dtype=np.uint8)
 
-        self._lists = None      # (start, nbr, hist, rhist, wstart, wid, whist, wrhist)
-        self._bond_map = (np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int64))  # (pair_bond, orphans)
+        self._lists = None      # a tiresnow.dem.state.Lists once built
         self._needs_rebuild = True
         self._forces_valid = False
 
@@ -399,8 +399,8 @@ class Simulation:
     def _invalidate(self, particles_changed=False):
         if particles_changed and self._lists is not None:
             n = len(self.radii)
-            start, nbr, hist, rhist, wstart, wid, whist, wrhist = self._lists
-            self._lists = (pad_start(start, n), nbr, hist, rhist, pad_start(wstart, n), wid, whist, wrhist)
+            self._lists = self._lists._replace(start=pad_start(self._lists.start, n),
+                                               wstart=pad_start(self._lists.wstart, n))
         self._needs_rebuild = True
         self._forces_valid = False
 
@@ -417,21 +417,25 @@ class Simulation:
         start, nbr, hist, rhist = build_pair_list(self.positions, self.radii, self.skin, rolling, *old[:4])
         b = self._b
         wlists = build_wall_list(self.positions, self.radii, self.skin, self.body_skin, rolling,
-                                 self._p_point, self._p_normal, b["pos"], b["axis"], b["geom"], *old[4:])
-        self._lists = (start, nbr, hist, rhist) + tuple(wlists)
-        self._map_bonds()
+                                 self._p_point, self._p_normal, b["pos"], b["axis"], b["geom"], *old[4:8])
+        self._set_lists(start, nbr, hist, rhist, *wlists)
         self._pos_build = self.positions.copy()
         b["pos_build"] = b["pos"].copy()
         b["axis_build"] = b["axis"].copy()
         self._needs_rebuild = False
         self.n_rebuilds += 1
 
+    def _set_lists(self, start, nbr, hist, rhist, wstart, wid, whist, wrhist):
+        """Install built (or restored) lists, with the bonds placed in them."""
+        self._lists = Lists(start, nbr, hist, rhist, wstart, wid, whist, wrhist,
+                            np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int64))
+        self._map_bonds()
+
     def _map_bonds(self):
         """Place the bonds in the pair list (:func:`~tiresnow.dem.bonds.map_bonds`)."""
-        if self._lists is None:
-            self._bond_map = (np.zeros(0, dtype=np.int32), np.zeros(0, dtype=np.int64))
-        else:
-            self._bond_map = map_bonds(self._lists[0], self._lists[1], self.bonds_ij, self.bonds_broken)
+        if self._lists is not None:
+            pair_bond, orphans = map_bonds(self._lists.start, self._lists.nbr, self.bonds_ij, self.bonds_broken)
+            self._lists = self._lists._replace(pair_bond=pair_bond, orphans=orphans)
 
     def _buffers(self):
         nw = len(self._p_mat) + len(self.bodies)
@@ -441,29 +445,38 @@ class Simulation:
             self.wall_loads = np.zeros((nw, 12))
         return self._bufs
 
-    def _table_args(self):
-        t = self.table
-        return (t.e_eff, t.g_eff, t.beta, t.friction, t.rolling_friction, t.cohesion, t.yield_pressure,
-                t.sinter_strength)
-
     def _inv(self):
         inv_mass = np.where(self.fixed, 0.0, 1.0 / self.masses)
         inv_inertia = np.where(self.fixed, 0.0, 1.0 / (0.4 * self.masses * self.radii**2))
         return inv_mass, inv_inertia
 
+    # the records the compiled step reads (tiresnow.dem.state); they share the arrays above
+    def _particles(self, inv_mass, inv_inertia):
+        return Particles(self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
+                         self.external_forces, self.radii, self.masses, inv_mass, inv_inertia,
+                         self.materials_index, self._pos_build)
+
+    def _planes(self):
+        return Planes(self._p_point, self._p_normal, self._p_mat)
+
+    def _bodies(self):
+        return Bodies(**self._b)
+
+    def _bonds(self):
+        return Bonds(self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken)
+
+    def _table(self):
+        t = self.table
+        return Table(t.e_eff, t.g_eff, t.beta, t.friction, t.rolling_friction, t.cohesion, t.yield_pressure,
+                     t.sinter_strength)
+
     def _compute_forces_now(self):
         """Evaluate the loads at the current state (used once before the first step)."""
         self._ensure_lists()
-        b = self._b
         f_buf, t_buf, w_buf = self._buffers()
-        inv_mass, inv_inertia = self._inv()
         self.bonds_broken_total += compute_forces(
-            self.positions, self.velocities, self.angular_velocities, self.radii, self.masses, inv_mass,
-            inv_inertia, self.materials_index, *self._lists, self._p_point, self._p_normal, self._p_mat,
-            b["pos"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"],
-            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken, *self._bond_map,
-            *self._table_args(), ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.dt,
-            f_buf, t_buf, w_buf)
+            self._particles(*self._inv()), self._planes(), self._bodies(), self._bonds(), self._lists,
+            self._table(), ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.dt, f_buf, t_buf, w_buf)
         reduce_buffers(f_buf, t_buf, w_buf, self.external_forces, self.forces, self.torques, self.wall_loads)
         self._forces_valid = True
 
@@ -510,39 +523,28 @@ class Simulation:
         target = self.step_count + int(nsteps)
         self._run_end = (target, _time.perf_counter(), self.step_count)
         inv_mass, inv_inertia = self._inv()
-        damp = math.exp(-self.background_damping * dt)
-        disp2 = np.zeros(len(self.radii))
-        bad = np.zeros(len(self.radii), dtype=np.int64)
-        f_buf, t_buf, w_buf = self._buffers()
+        prm = params(dt, self.gravity, math.exp(-self.background_damping * dt), self.skin, self.body_skin,
+                     ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.domain[0], self.domain[1],
+                     self.v_max)
+        scratch = Scratch(*self._buffers(), self.wall_loads, np.zeros(len(self.radii)),
+                          np.zeros(len(self.radii), dtype=np.int64))
         while self.step_count < target:
             chunk_end = min([target] + [o[2] for o in self._schedule()])
             n = chunk_end - self.step_count
             if n > 0:
-                self._advance(n, dt, damp, inv_mass, inv_inertia, disp2, bad, f_buf, t_buf, w_buf)
+                self._advance(n, prm, inv_mass, inv_inertia, scratch)
             for obs in self._schedule():
                 if obs[2] <= self.step_count:
                     obs[2] = self.step_count + obs[1]
                     obs[0](self)
 
-    def _advance(self, n, dt, damp, inv_mass, inv_inertia, disp2, bad, f_buf, t_buf, w_buf):
+    def _advance(self, n, prm, inv_mass, inv_inertia, scratch):
         if self._needs_rebuild:
             self._ensure_lists()
-        b = self._b
         counters = np.zeros(5, dtype=np.int64)
-        lists = _int.advance(
-            n, dt, self.time, self.gravity, damp, self.skin, self.body_skin, ROLLING_MODELS[self.rolling_model],
-            self.rolling_damping,
-            self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
-            self.radii, self.masses, inv_mass, inv_inertia, self.materials_index, self._pos_build, disp2, bad,
-            *self._lists, self._p_point, self._p_normal, self._p_mat,
-            b["pos"], b["rot"], b["axis"], b["vel"], b["omega"], b["geom"], b["mat"], b["inv_mass"],
-            b["inv_inertia"], b["free"], b["gravity"], b["damping"], b["vt_t"], b["vt_v"], b["vt_n"],
-            b["ld_t"], b["ld_v"], b["ld_n"], b["pos_build"], b["axis_build"],
-            self.bonds_ij, self.bonds_par, self.bonds_state, self.bonds_broken, *self._bond_map,
-            *self._table_args(), f_buf, t_buf, w_buf, self.wall_loads, self.external_forces,
-            self.domain[0], self.domain[1], self.v_max, counters)
-        self._lists = lists[:8]
-        self._bond_map = lists[8:]
+        self._lists = _int.advance(n, self.time, prm, self._particles(inv_mass, inv_inertia), self._planes(),
+                                   self._bodies(), self._bonds(), self._lists, self._table(), scratch, counters)
+        dt = prm.dt
         done = int(counters[_int.C_STEPS])
         self.step_count += done
         self.time += done * dt
@@ -589,7 +591,7 @@ class Simulation:
         arrays = [self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
                   self.radii, self.masses, self.materials_index, self.fixed, self.bonds_ij,
                   self.bonds_par, self.bonds_state, self.bonds_broken, getattr(self, "_pos_build", np.zeros(0))]
-        arrays += list(self._lists or ()) + list(getattr(self, "_bufs", ())) + list(getattr(self, "_bond_map", ()))
+        arrays += list(self._lists or ()) + list(getattr(self, "_bufs", ()))
         return int(sum(a.nbytes for a in arrays)) + 2 * 8 * 4 * self.n_particles  # + run scratch (disp2, bad, inv)
 
 
