@@ -637,6 +637,34 @@ properties:
         minimum: 1
         maximum: 256
         default: 1
+      sleep:
+        description: "Sleeping grains (tiresnow.dem.sleep): a grain that has been at rest for rest_time_s, touches no moving grain and is farther than body_distance_m from every rigid body is no longer integrated; pairs of two sleeping grains are skipped; it wakes when a body or a moving grain comes within those distances."
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          enabled:
+            description: "Let grains sleep."
+            type: boolean
+            default: false
+          speed_m_s:
+            description: "A grain whose speed, or surface speed |omega| r, exceeds this is moving [m/s]."
+            type: number
+            exclusiveMinimum: 0.0
+            maximum: 1.0
+            default: 0.001
+          rest_time_s:
+            description: "Time a grain must be neither moving nor touching a moving grain before it sleeps [s]."
+            type: number
+            exclusiveMinimum: 0.0
+            maximum: 10.0
+            default: 0.005
+          body_distance_m:
+            description: "A grain whose surface is closer than this to a rigid body's (tire, plate) stays or becomes awake [m]."
+            type: number
+            minimum: 0.0
+            maximum: 10.0
+            default: 0.05
 
   recording:
     description: "rerun (.rrd) recording of every DEM run, next to its time series."

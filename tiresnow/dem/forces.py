@@ -46,11 +46,13 @@ def compute_forces(P, W, B, BD, L, T, rolling_model, eta_r, dt, f_buf, t_buf, wa
     bonds_ij, bonds_par, bonds_state, bonds_broken = BD.ij, BD.par, BD.state, BD.broken
     e_eff, g_eff, beta, mu, mu_r, coh = T.e_eff, T.g_eff, T.beta, T.mu, T.mu_r, T.coh
     yield_p, sinter = T.yield_p, T.sinter
+    asleep = P.asleep
     n = pos.shape[0]
     nt = f_buf.shape[0]
     n_planes = p_point.shape[0]
     n_orphans = orphans.shape[0]
     plastic = yield_p.max() > 0.0  # loop-invariant: an elastic table keeps the elastic loop
+    dozing = n > 0 and asleep.max() > 0  # loop-invariant: skip pairs of two sleeping grains
     broken_now = 0
     for t in prange(nt):
         fb = f_buf[t]
@@ -66,9 +68,12 @@ def compute_forces(P, W, B, BD, L, T, rolling_model, eta_r, dt, f_buf, t_buf, wa
             ri = radius[i]
             mi = material[i]
             ii = inv_mass[i]
+            si = dozing and asleep[i] != 0
             # ---------------- sphere-sphere (contact and bond, where the pair is visited) ----------------
             for k in range(start[i], start[i + 1]):
                 j = nbr[k]
+                if si and asleep[j] != 0:
+                    continue  # both frozen: history and bond state stay as they are (tiresnow.dem.sleep)
                 dx = pos[j, 0] - xi
                 dy = pos[j, 1] - yi
                 dz = pos[j, 2] - zi

@@ -28,6 +28,7 @@ from ._numba import FASTMATH, njit, prange
 from .bonds import map_bonds
 from .forces import compute_forces, sum_chunks, sum_walls
 from .neighbors import build_pair_list, build_wall_list
+from .sleep import update_sleep
 from .state import Lists
 
 STATUS_OK = 0
@@ -36,7 +37,7 @@ STATUS_SPEED = 2
 STATUS_DOMAIN = 3
 
 # counters layout
-C_REBUILDS, C_BROKEN, C_STATUS, C_INDEX, C_STEPS = range(5)
+C_REBUILDS, C_BROKEN, C_STATUS, C_INDEX, C_STEPS, C_ASLEEP = range(6)
 
 
 @njit(inline="always", cache=True)
@@ -115,12 +116,12 @@ def _bodies_drift(dt, b_pos, b_rot, b_vel, b_omega, b_axis):
 
 
 @njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
-def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, pos_build, disp2):
-    """First half-kick and drift; ``disp2[i]`` = squared displacement since the last build."""
+def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, asleep, pos_build, disp2):
+    """First half-kick and drift of the awake spheres; ``disp2[i]`` = squared displacement since the last build."""
     half = 0.5 * dt
     for i in prange(pos.shape[0]):
         im = inv_mass[i]
-        if im > 0.0:
+        if im > 0.0 and asleep[i] == 0:
             for c in range(3):
                 vel[i, c] += half * (force[i, c] * im + gravity[c])
                 omega[i, c] += half * torque[i, c] * inv_inertia[i]
@@ -133,7 +134,7 @@ def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inert
 
 @njit(cache=True, parallel=True)  # no fast-math: LLVM folded isfinite() away under reassoc
 def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force, torque,
-                       inv_mass, inv_inertia, pos, domain_lo, domain_hi, v_max, bad):
+                       inv_mass, inv_inertia, asleep, pos, domain_lo, domain_hi, v_max, bad):
     """Sum the per-chunk force buffers (:func:`~tiresnow.dem.forces.sum_chunks`), second half-kick, optional background
     damping, and the health check (``bad[i]`` = status code). Returns the number of bad spheres."""
     half = 0.5 * dt
@@ -142,7 +143,7 @@ def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, o
     for i in prange(pos.shape[0]):
         sum_chunks(f_buf, t_buf, ext_force, force, torque, i)
         im = inv_mass[i]
-        if im > 0.0:
+        if im > 0.0 and asleep[i] == 0:
             for c in range(3):
                 vel[i, c] = (vel[i, c] + half * (force[i, c] * im + gravity[c])) * damp_factor
                 omega[i, c] = (omega[i, c] + half * torque[i, c] * inv_inertia[i]) * damp_factor
@@ -185,8 +186,8 @@ def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
     Particles, ``W`` Planes, ``B`` Bodies, ``BD`` Bonds, ``L`` Lists, ``T`` Table, ``S`` Scratch.
     ``P.force, P.torque, S.wall_out`` must hold the loads at ``t0`` on entry and hold those at
     the end time on return. Returns the lists, rebuilt or not (a new
-    :class:`~tiresnow.dem.state.Lists`). ``counters`` (int64, 5): rebuilds, bonds broken, status,
-    offending particle, steps completed.
+    :class:`~tiresnow.dem.state.Lists`). ``counters`` (int64, 6): rebuilds, bonds broken, status,
+    offending particle, steps completed, sphere-steps asleep.
     """
     dt = prm.dt
     gravity = prm.gravity
@@ -202,7 +203,7 @@ def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
         _bodies_half_kick(t, half, gravity, B, wall_out, n_planes)
         _bodies_prescribe(t + half, B)
         _kick_drift(dt, gravity, pos, P.vel, P.omega, P.force, P.torque, P.inv_mass, P.inv_inertia,
-                    P.pos_build, disp2)
+                    P.asleep, P.pos_build, disp2)
         _bodies_drift(dt, B.pos, B.rot, B.vel, B.omega, B.axis)
         t = t0 + (step + 1) * dt
         dmax = math.sqrt(disp2.max()) if disp2.shape[0] > 0 else 0.0
@@ -219,10 +220,13 @@ def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
             B.pos_build[:] = B.pos
             B.axis_build[:] = B.axis
             counters[C_REBUILDS] += 1
+        if prm.sleep_steps > 0:
+            counters[C_ASLEEP] += update_sleep(prm.sleep_speed, prm.sleep_steps, prm.sleep_body_distance,
+                                               P, B, BD, L, S.stir)
         counters[C_BROKEN] += compute_forces(P, W, B, BD, L, T, prm.rolling_model, prm.eta_r, dt,
                                              S.f_buf, S.t_buf, S.wall_buf)
         nbad = _reduce_kick_check(dt, gravity, prm.damp_factor, S.f_buf, S.t_buf, P.ext_force, P.vel, P.omega,
-                                  P.force, P.torque, P.inv_mass, P.inv_inertia, pos, prm.domain_lo,
+                                  P.force, P.torque, P.inv_mass, P.inv_inertia, P.asleep, pos, prm.domain_lo,
                                   prm.domain_hi, prm.v_max, bad)
         sum_walls(S.wall_buf, wall_out)
         _bodies_half_kick(t, half, gravity, B, wall_out, n_planes)

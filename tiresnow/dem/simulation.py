@@ -12,6 +12,7 @@ The state lives in flat numpy arrays (SI units) that the compiled kernels update
 ``masses``             (N,)       from the material density, 4/3 pi r^3 rho [kg]
 ``materials_index``    (N,)       material of each sphere
 ``fixed``              (N,)       True for spheres held in place (zero inverse mass)
+``asleep``             (N,)       1 for a sleeping sphere (not integrated, :mod:`tiresnow.dem.sleep`)
 =====================  =========  ==========================================================
 
 The run loop (:meth:`Simulation.run`) advances in compiled chunks between the calls of updaters
@@ -39,6 +40,7 @@ from .forces import allocate_buffers, compute_forces, reduce_buffers
 from .materials import Material, contact_table
 from .neighbors import build_pair_list, build_wall_list, empty_lists, pad_start
 from .sintering import PressureSintering
+from .sleep import SleepCriterion
 from .state import Bodies, Bonds, Lists, Particles, Planes, Scratch, Table, params
 
 __all__ = ["Simulation", "HealthError", "BodyView"]
@@ -88,11 +90,13 @@ class Simulation:
             v <- v exp(-c dt) each step; 0 (default) for physics, > 0 only to settle a bed faster.
         n_chunks: number of static work chunks of the force loop (default: numba's thread
             count). Results are bit-identical for a given ``n_chunks``, whatever the thread count.
+        sleep: a :class:`~tiresnow.dem.sleep.SleepCriterion` to let grains at rest far from the
+            bodies sleep (:mod:`tiresnow.dem.sleep`); None (default): every grain is integrated.
     """
 
     def __init__(self, materials, gravity=(0.0, 0.0, -9.81), dt=None, *, dt_fraction=0.2,
                  rolling_model="cdt", rolling_damping=0.3, interactions=None, skin=None, body_skin=None, domain=None,
-                 v_max=50.0, background_damping=0.0, n_chunks=None):
+                 v_max=50.0, background_damping=0.0, n_chunks=None, sleep=None):
         self.materials = list(materials)
         for k, m in enumerate(self.materials):
             if not isinstance(m, Material):
@@ -125,11 +129,15 @@ class Simulation:
             raise ValueError(f"background_damping must be >= 0 1/s, got {background_damping!r}")
         self.background_damping = float(background_damping)
         self.n_chunks = int(n_chunks or numba.get_num_threads())
+        if sleep is not None and not isinstance(sleep, SleepCriterion):
+            raise TypeError("sleep: need a tiresnow.dem.sleep.SleepCriterion or None")
+        self.sleep = sleep
         self.time = 0.0
         self.step_count = 0
         self.n_rebuilds = 0
         self.bonds_broken_total = 0
         self.bonds_sintered_total = 0
+        self.asleep_sphere_steps = 0   # sum over the steps run of the spheres asleep (tiresnow.dem.sleep)
         self.sintering = None   # (BondModel, min_pressure) once enable_pressure_sintering is called
         self._observers = []
         self._updaters = []
@@ -145,6 +153,8 @@ class Simulation:
         self.masses = np.zeros(0)
         self.materials_index = np.zeros(0, dtype=np.int64)
         self.fixed = np.zeros(0, dtype=bool)
+        self.asleep = np.zeros(0, dtype=np.uint8)
+        self.quiet = np.zeros(0, dtype=np.int64)
 
         self._p_point = np.zeros((0, 3))
         self._p_normal = np.zeros((0, 3))
@@ -199,6 +209,8 @@ class Simulation:
         self.masses = np.concatenate([self.masses, 4.0 / 3.0 * np.pi * rad**3 * dens])
         self.materials_index = np.concatenate([self.materials_index, mat])
         self.fixed = np.concatenate([self.fixed, np.broadcast_to(np.asarray(fixed, bool), (k,))])
+        self.asleep = np.concatenate([self.asleep, np.zeros(k, dtype=np.uint8)])
+        self.quiet = np.concatenate([self.quiet, np.zeros(k, dtype=np.int64)])
         self._invalidate(particles_changed=True)
         return np.arange(n0, n0 + k)
 
@@ -454,7 +466,7 @@ class Simulation:
     def _particles(self, inv_mass, inv_inertia):
         return Particles(self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
                          self.external_forces, self.radii, self.masses, inv_mass, inv_inertia,
-                         self.materials_index, self._pos_build)
+                         self.materials_index, self._pos_build, self.asleep, self.quiet)
 
     def _planes(self):
         return Planes(self._p_point, self._p_normal, self._p_mat)
@@ -525,9 +537,10 @@ class Simulation:
         inv_mass, inv_inertia = self._inv()
         prm = params(dt, self.gravity, math.exp(-self.background_damping * dt), self.skin, self.body_skin,
                      ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.domain[0], self.domain[1],
-                     self.v_max)
-        scratch = Scratch(*self._buffers(), self.wall_loads, np.zeros(len(self.radii)),
-                          np.zeros(len(self.radii), dtype=np.int64))
+                     self.v_max, *self._sleep_params(dt))
+        n = len(self.radii)
+        scratch = Scratch(*self._buffers(), self.wall_loads, np.zeros(n), np.zeros(n, dtype=np.int64),
+                          np.zeros(n, dtype=np.uint8))
         while self.step_count < target:
             chunk_end = min([target] + [o[2] for o in self._schedule()])
             n = chunk_end - self.step_count
@@ -538,10 +551,17 @@ class Simulation:
                     obs[2] = self.step_count + obs[1]
                     obs[0](self)
 
+    def _sleep_params(self, dt):
+        """(speed [m/s], rest steps, body distance [m]) of the sleep criterion; 0 steps: off."""
+        if self.sleep is None:
+            self.asleep[:] = 0
+            return 0.0, 0, 0.0
+        return self.sleep.speed_m_s, self.sleep.rest_steps(dt), self.sleep.body_distance_m
+
     def _advance(self, n, prm, inv_mass, inv_inertia, scratch):
         if self._needs_rebuild:
             self._ensure_lists()
-        counters = np.zeros(5, dtype=np.int64)
+        counters = np.zeros(6, dtype=np.int64)
         self._lists = _int.advance(n, self.time, prm, self._particles(inv_mass, inv_inertia), self._planes(),
                                    self._bodies(), self._bonds(), self._lists, self._table(), scratch, counters)
         dt = prm.dt
@@ -550,6 +570,7 @@ class Simulation:
         self.time += done * dt
         self.n_rebuilds += int(counters[_int.C_REBUILDS])
         self.bonds_broken_total += int(counters[_int.C_BROKEN])
+        self.asleep_sphere_steps += int(counters[_int.C_ASLEEP])
         status = int(counters[_int.C_STATUS])
         if status != _int.STATUS_OK:
             i = int(counters[_int.C_INDEX])
@@ -563,6 +584,15 @@ class Simulation:
     @property
     def n_particles(self):
         return len(self.radii)
+
+    @property
+    def n_asleep(self):
+        """Number of spheres asleep now (:mod:`tiresnow.dem.sleep`)."""
+        return int(self.asleep.sum())
+
+    def asleep_fraction(self):
+        """Mean fraction of the spheres asleep over the steps run so far (0 without sleeping)."""
+        return self.asleep_sphere_steps / (self.n_particles * self.step_count) if self.step_count else 0.0
 
     @property
     def n_bonds_intact(self):
@@ -589,7 +619,7 @@ class Simulation:
     def memory_bytes(self):
         """Bytes held by the particle state, lists, histories, bonds and buffers."""
         arrays = [self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
-                  self.radii, self.masses, self.materials_index, self.fixed, self.bonds_ij,
+                  self.radii, self.masses, self.materials_index, self.fixed, self.asleep, self.quiet, self.bonds_ij,
                   self.bonds_par, self.bonds_state, self.bonds_broken, getattr(self, "_pos_build", np.zeros(0))]
         arrays += list(self._lists or ()) + list(getattr(self, "_bufs", ()))
         return int(sum(a.nbytes for a in arrays)) + 2 * 8 * 4 * self.n_particles  # + run scratch (disp2, bad, inv)

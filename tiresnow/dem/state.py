@@ -14,7 +14,9 @@ record         fields
 Particles      ``pos, vel, omega, force, torque`` (N, 3) [m, m/s, rad/s, N, N m];
                ``ext_force`` (N, 3) applied forces [N]; ``radius, mass`` (N,) [m, kg];
                ``inv_mass, inv_inertia`` (N,) (0: fixed sphere) [1/kg, 1/(kg m^2)];
-               ``material`` (N,) int64; ``pos_build`` (N, 3) centres at the last list build [m]
+               ``material`` (N,) int64; ``pos_build`` (N, 3) centres at the last list build [m];
+               ``asleep`` (N,) uint8 (1: not integrated, :mod:`tiresnow.dem.sleep`), ``quiet``
+               (N,) int64 steps spent at rest
 Planes         ``point, normal`` (P, 3) [m, -] (unit normal into the domain); ``mat`` (P,) int64
 Bodies         ``pos`` (B, 3), ``rot`` (B, 3, 3) local->world, ``axis`` (B, 3) (rot's 3rd column),
                ``vel, omega`` (B, 3); ``geom`` (B, 3) radius, half-width, edge radius [m];
@@ -36,11 +38,14 @@ Table          the material-pair contact table, each (M, M): ``e_eff, g_eff, bet
 Params         run constants: ``dt`` [s], ``gravity`` (3,) [m/s^2], ``damp_factor`` (background
                damping per step, exp(-c dt)), ``skin, body_skin`` [m], ``rolling_model`` (int,
                :data:`~tiresnow.dem.contact.ROLLING_MODELS`), ``eta_r`` [-], ``domain_lo,
-               domain_hi`` (3,) health-check box [m], ``v_max`` [m/s]
+               domain_hi`` (3,) health-check box [m], ``v_max`` [m/s]; sleeping grains
+               (:mod:`tiresnow.dem.sleep`): ``sleep_speed`` [m/s], ``sleep_steps`` (rest time in
+               steps; 0: nobody sleeps), ``sleep_body_distance`` [m]
 Scratch        per-run work arrays: ``f_buf, t_buf`` (nt, N, 3), ``wall_buf`` (nt, P + B, 12)
                per-chunk buffers; ``wall_out`` (P + B, 12) walls' and bodies' loads
                (:mod:`tiresnow.dem.forces`); ``disp2`` (N,) squared displacement since the
-               build [m^2]; ``bad`` (N,) int64 health status per sphere
+               build [m^2]; ``bad`` (N,) int64 health status per sphere; ``stir`` (N,) uint8
+               (:func:`~tiresnow.dem.sleep.update_sleep`)
 =============  ===============================================================================
 
 Field types must not vary between calls (a float where an int was, an int32 array where an
@@ -54,19 +59,22 @@ from collections import namedtuple
 import numpy as np
 
 Particles = namedtuple("Particles", "pos vel omega force torque ext_force radius mass inv_mass inv_inertia "
-                                    "material pos_build")
+                                    "material pos_build asleep quiet")
 Planes = namedtuple("Planes", "point normal mat")
 Bodies = namedtuple("Bodies", "pos rot axis vel omega geom mat inv_mass inv_inertia free gravity damping "
                               "vt_t vt_v vt_n ld_t ld_v ld_n pos_build axis_build")
 Bonds = namedtuple("Bonds", "ij par state broken")
 Lists = namedtuple("Lists", "start nbr hist rhist wstart wid whist wrhist pair_bond orphans")
 Table = namedtuple("Table", "e_eff g_eff beta mu mu_r coh yield_p sinter")
-Params = namedtuple("Params", "dt gravity damp_factor skin body_skin rolling_model eta_r domain_lo domain_hi v_max")
-Scratch = namedtuple("Scratch", "f_buf t_buf wall_buf wall_out disp2 bad")
+Params = namedtuple("Params", "dt gravity damp_factor skin body_skin rolling_model eta_r domain_lo domain_hi v_max "
+                              "sleep_speed sleep_steps sleep_body_distance")
+Scratch = namedtuple("Scratch", "f_buf t_buf wall_buf wall_out disp2 bad stir")
 
 
-def params(dt, gravity, damp_factor, skin, body_skin, rolling_model, eta_r, domain_lo, domain_hi, v_max):
+def params(dt, gravity, damp_factor, skin, body_skin, rolling_model, eta_r, domain_lo, domain_hi, v_max,
+           sleep_speed=0.0, sleep_steps=0, sleep_body_distance=0.0):
     """A :class:`Params` with its field types fixed (floats, an int, float64 vectors)."""
     return Params(float(dt), np.asarray(gravity, dtype=np.float64), float(damp_factor), float(skin),
                   float(body_skin), int(rolling_model), float(eta_r), np.asarray(domain_lo, dtype=np.float64),
-                  np.asarray(domain_hi, dtype=np.float64), float(v_max))
+                  np.asarray(domain_hi, dtype=np.float64), float(v_max), float(sleep_speed), int(sleep_steps),
+                  float(sleep_body_distance))

@@ -118,7 +118,7 @@ def build_shear_simulation(cfg, bed, normal_stress_Pa):
     zs = shear_plane_height(bed, s["shear_gap_m"])
     sim = dem.Simulation(mats, interactions=inter,
                          domain=((-0.5 * size, -0.05, -0.05), (lx + 0.5 * size, ly + 0.05, 3 * bed.height + 0.2)),
-                         **simulation_options(cfg))
+                         **dict(simulation_options(cfg), sleep=None))  # dem.sleep: tire and plate rigs only
     bed.add_to(sim, material=SNOW, walls=False)
     floor = sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
     sim.add_plane((0, 0, 0), (0, 1, 0), SYMMETRY)

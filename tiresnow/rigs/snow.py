@@ -121,11 +121,15 @@ def check_contacts(cfg):
 
 def simulation_options(cfg):
     """Keyword arguments shared by every rig's :class:`~tiresnow.dem.Simulation`."""
+    from tiresnow.dem.sleep import SleepCriterion
+
     d = cfg["dem"]
+    z = d["sleep"]
+    sleep = (SleepCriterion(z["speed_m_s"], z["rest_time_s"], z["body_distance_m"]) if z["enabled"] else None)
     return {"dt_fraction": d["dt_fraction"], "rolling_model": cfg["snow"]["rolling_model"],
             "rolling_damping": cfg["snow"]["rolling_damping"],
             "skin": d["skin_fraction"] * cfg["snow"]["particle_radius_m"],
-            "n_chunks": d["threads"]}
+            "n_chunks": d["threads"], "sleep": sleep}
 
 
 def tire_geometry(cfg):
