@@ -144,3 +144,31 @@ resources:                        # per-job requests for cluster executors (prof
   plate_runtime_min: 30           # ... of one plate run [min]
   tire_runtime_min: 60            # ... of one tire run [min]
   analysis_mem_mb: 2000           # one analysis, figure or report job [MB]
+
+calibration:                      # fit the snow to measured plate data: snakemake --cores 2 calibrate_snow (not in the default study)
+  name: paper_protocol            # -> config/snow/calibrated_paper_protocol.yaml + results/{run}/snow_calibration/paper_protocol/
+  target:                         # the measured snow
+    bulk_density_kg_m3: 330.0     # the default bed's (packing 0.55 x 600 kg/m^3)
+    depth_m: 0.2                  # the paper's plate bed
+    source: bekker                # bekker | points
+    bekker:                       # example: the default snow's Bekker law on the paper's protocol (docs/calibration.md section 6)
+      k_c_N_m_n1: 4.3e+5
+      k_phi_N_m_n2: 6.2e+6
+      n: 1.18
+      radii_m: [0.10, 0.15]       # plate sizes and load range the law holds over (the paper: 0.10-0.20 m, 1-5 kN)
+      loads_N: [1000, 3000, 5000]
+    points: []                    # or measured points: - {radius_m: 0.1, load_N: 1000, sinkage_m: 0.004}  (or pressure_Pa)
+  parameters:                     # what moves (dotted snow.* keys), in [low, high]; the rest stays as configured
+    - {key: snow.bonds.young_modulus_Pa, low: 3.0e+5, high: 5.0e+6, scale: log}
+    - {key: snow.pressure_sintering.pressure_Pa, low: 2.5e+5, high: 3.0e+6, scale: log}
+  density_weight: 1.0             # bulk density's log error in the misfit beside the plates' (0: report only)
+  bed_length_m: 0.6               # the calibration bed (paper's 1.0 m: 2.5x the grains per run)
+  bed_width_m: 0.6
+  plate_symmetry: none            # none | quarter
+  bed_seed: 0
+  search:                         # Bayesian optimisation (scikit-optimize GP, EI, constant-liar batches)
+    evaluations: 15               # each: a bed and every target plate run (6 here); 7 rounds of 2 + the polish
+    batch: 2                      # evaluations per round (parallel jobs)
+    initial: 6                    # Latin-hypercube points before the GP proposes
+    seed: 0
+    polish: true                  # last evaluation: Gauss-Newton step to the linearised optimum near the best

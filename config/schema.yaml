@@ -799,6 +799,173 @@ properties:
         maximum: 1000000
         default: 2000
 
+  calibration:
+    description: "Fit the snow's micro-parameters to a measured snow's plate-sinkage data (snakemake calibrate_snow; not part of the default study): targets, the moving parameters and their bounds, the search."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      name:
+        description: "Name of the calibrated snow: the preset is written to config/snow/calibrated_<name>.yaml (its run: calibrated_<name>), the search under results/{run}/snow_calibration/<name>/."
+        type: string
+        pattern: "^[a-z0-9][a-z0-9_]*$"
+        maxLength: 48
+        default: paper_protocol
+      target:
+        description: "The measured snow: bulk density, depth, and pressure-sinkage points or Bekker's k_c, k_phi, n over the plate sizes and loads they came from."
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          bulk_density_kg_m3:
+            description: "Measured bulk density of the snow [kg/m^3]; fitted with calibration.density_weight > 0, reported beside the DEM bed's either way."
+            type: number
+            minimum: 10.0
+            maximum: 1000.0
+            default: 330.0
+          depth_m:
+            description: "Snow depth under the plates [m]; the calibration bed is packed this deep."
+            type: number
+            minimum: 0.02
+            maximum: 2.0
+            default: 0.2
+          source:
+            description: "Where the pressure-sinkage targets come from: bekker (the law below at its plate radii and loads) or points (measured points)."
+            type: string
+            enum: [bekker, points]
+            default: bekker
+          bekker:
+            description: "Bekker's law of the measured snow, z = (F / (pi b^2 (k_c/b + k_phi)))^(1/n), with the plate radii and loads it was measured over (used with source: bekker)."
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              k_c_N_m_n1:
+                description: "Cohesive modulus k_c [N/m^(n+1)]."
+                type: number
+                minimum: 0.0
+                maximum: 1.0e+12
+                default: 4.3e+5
+              k_phi_N_m_n2:
+                description: "Frictional modulus k_phi [N/m^(n+2)]."
+                type: number
+                minimum: 0.0
+                maximum: 1.0e+14
+                default: 6.2e+6
+              n:
+                description: "Sinkage exponent n [-]."
+                type: number
+                exclusiveMinimum: 0.0
+                maximum: 5.0
+                default: 1.18
+              radii_m:
+                description: "Plate radii [m] the law was measured with (at least two sizes); the DEM plates run at these."
+                type: array
+                items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0}
+                minItems: 2
+                uniqueItems: true
+                default: [0.10, 0.15]
+              loads_N:
+                description: "Plate loads [N] spanning the range the law was measured over; the DEM plates run at these."
+                type: array
+                items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+6}
+                minItems: 2
+                uniqueItems: true
+                default: [1000, 3000, 5000]
+          points:
+            description: "Measured points (used with source: points): each {radius_m [m], load_N [N] or pressure_Pa [Pa] (mean plate pressure), sinkage_m [m]}; two plate sizes and two loads at least."
+            type: array
+            default: []
+            items:
+              type: object
+              additionalProperties: false
+              required: [radius_m, sinkage_m]
+              properties:
+                radius_m: {type: number, exclusiveMinimum: 0.0, maximum: 1.0, description: "Plate radius [m]."}
+                load_N: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+6, description: "Plate load [N]."}
+                pressure_Pa: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+8, description: "Mean plate pressure F / (pi r^2) [Pa]."}
+                sinkage_m: {type: number, exclusiveMinimum: 0.0, maximum: 2.0, description: "Measured sinkage [m]."}
+      parameters:
+        description: "The snow micro-parameters that move, each {key: a numeric config path under snow., low, high, scale: log | linear}; every other key stays as configured."
+        type: array
+        minItems: 1
+        maxItems: 6
+        default:
+          - {key: snow.bonds.young_modulus_Pa, low: 3.0e+5, high: 5.0e+6, scale: log}
+          - {key: snow.pressure_sintering.pressure_Pa, low: 2.5e+5, high: 3.0e+6, scale: log}
+        items:
+          type: object
+          additionalProperties: false
+          required: [key, low, high]
+          properties:
+            key: {type: string, pattern: "^snow(\\.[a-z_A-Z0-9]+)+$", description: "Dotted config path of the parameter."}
+            low: {type: number, description: "Lower bound, in the key's unit."}
+            high: {type: number, description: "Upper bound, in the key's unit."}
+            scale: {type: string, enum: [log, linear], default: log, description: "Search scale: log (bounds > 0) or linear."}
+      density_weight:
+        description: "Weight of the bulk-density log error in the misfit, beside the sinkage points' [-] (0: reported, not fitted)."
+        type: number
+        minimum: 0.0
+        maximum: 10.0
+        default: 1.0
+      bed_length_m:
+        description: "Calibration plate bed length [m] (smaller than the paper's 1.0 m to keep evaluations cheap; the domain's effect is measured in docs/calibration.md)."
+        type: number
+        minimum: 0.05
+        maximum: 10.0
+        default: 0.6
+      bed_width_m:
+        description: "Calibration plate bed width [m]."
+        type: number
+        minimum: 0.05
+        maximum: 10.0
+        default: 0.6
+      plate_symmetry:
+        description: "none | quarter: the calibration plates on the full bed or on a mirrored quarter (cheaper, biased: README Domain)."
+        type: string
+        enum: [none, quarter]
+        default: none
+      bed_seed:
+        description: "Seed of the calibration bed."
+        type: integer
+        minimum: 0
+        maximum: 1000000
+        default: 0
+      search:
+        description: "The Bayesian search (scikit-optimize GP, expected improvement, constant-liar batches)."
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          evaluations:
+            description: "Evaluations in all, the polish step included (each: one bed and every target plate run)."
+            type: integer
+            minimum: 2
+            maximum: 500
+            default: 15
+          batch:
+            description: "Evaluations per round, run as parallel jobs; the optimiser is told a round's results before it proposes the next."
+            type: integer
+            minimum: 1
+            maximum: 64
+            default: 2
+          initial:
+            description: "Latin-hypercube evaluations before the GP proposes."
+            type: integer
+            minimum: 1
+            maximum: 500
+            default: 6
+          seed:
+            description: "Seed of the optimiser."
+            type: integer
+            minimum: 0
+            maximum: 1000000
+            default: 0
+          polish:
+            description: "The last evaluation is a Gauss-Newton step to the linearised optimum of the evaluations near the best (it averages their noise; the preset is whichever measured best)."
+            type: boolean
+            default: true
+
 $defs:
   pair:
     description: "Contact properties of a snow-body pair."

@@ -174,7 +174,17 @@ def _error_order(err):
 
 
 def check_consistency(cfg: Mapping) -> None:
-    """Cross-key checks a schema cannot state; raises :class:`ConfigError` naming the key."""
+    """Cross-key checks a schema cannot state; raises :class:`ConfigError` naming the key. The
+    ``calibration`` section's (:func:`tiresnow.calibration.check_calibration`) run each moving
+    parameter's bounds through the schema and the study's checks."""
+    _check_study(cfg)
+    if "calibration" in cfg:
+        from tiresnow.calibration.parameters import check_calibration
+
+        check_calibration(cfg, _check_study)
+
+
+def _check_study(cfg: Mapping) -> None:
     from tiresnow.terramechanics import parse_tire_size
 
     pt = cfg["plate_test"]
@@ -250,6 +260,15 @@ def check_fidelity(cfg: Mapping) -> None:
     except ValueError as err:
         head = str(err).split(":", 1)[0]
         raise ConfigError(str(err), head if head.endswith("_J_m3") else "snow.particle_radius_m") from None
+    if "calibration" in cfg:  # the calibration plates and bed (tiresnow/calibration/evaluate.py)
+        from tiresnow.calibration.evaluate import calibration_rig_config
+
+        try:
+            rig_check(calibration_rig_config(cfg), ("plate",))
+        except ValueError as err:
+            msg = str(err).replace("plate_test.radii_m", "calibration plate radii").replace(
+                "plate_test.bed_depth_m", "calibration.target.depth_m")
+            raise ConfigError(f"calibration: {msg}", "calibration.target") from None
     if cfg.get("shear_test", {}).get("enabled"):  # the shear box's own floors (tiresnow/rigs/shear.py)
         from tiresnow.rigs.shear import check_shear_fidelity
 

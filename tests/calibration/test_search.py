@@ -1,0 +1,119 @@
+"""The calibration driver on a cheap analytic snow standing in for the plate rig: the same
+targets, misfit, optimiser, ask/tell rounds and interval code as the workflow, in seconds.
+
+The stand-in maps the two default moving parameters onto a Bekker law (a stiffer bond: larger
+k_c, k_phi; a higher sintering threshold: larger n), with 2 % multiplicative noise per point like a
+DEM plate's grain-scale scatter. Targets come from it at known parameters; the search starts from
+a Latin hypercube over the bounds and must bring the response within 5 % and the parameters
+inside their stated intervals."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+pytest.importorskip("skopt")
+
+from tiresnow.calibration import (  # noqa: E402
+    Parameter, ask, bekker_sinkage, best, local_fit, misfit, new_state, progress_line, round_sizes, run_search, tell,
+)
+from tiresnow.calibration.evaluate import evaluation  # noqa: E402
+from tiresnow.calibration.targets import PlateTarget  # noqa: E402
+
+pytestmark = pytest.mark.unit
+
+TRUE = {"snow.bonds.young_modulus_Pa": 1.2e6, "snow.pressure_sintering.pressure_Pa": 7.5e5}
+PARAMS = [Parameter("snow.bonds.young_modulus_Pa", 3e5, 5e6), Parameter("snow.pressure_sintering.pressure_Pa", 2.5e5, 3e6)]
+RADII = np.repeat([0.10, 0.15], 3)
+LOADS = np.tile([1000.0, 3000.0, 5000.0], 2)
+
+
+def analytic_snow(values, rng=None, noise=0.02):
+    e = values["snow.bonds.young_modulus_Pa"] / 1.2e6
+    ps = values["snow.pressure_sintering.pressure_Pa"] / 7.5e5
+    z = bekker_sinkage(4.3e5 * e**0.3, 6.2e6 * e**0.7, 1.18 + 0.25 * math.log(ps), RADII, LOADS)
+    if rng is not None:
+        z = z * np.exp(noise * rng.standard_normal(z.shape))
+    return z
+
+
+def target(noise_seed=None):
+    rng = None if noise_seed is None else np.random.default_rng(noise_seed)
+    return PlateTarget(RADII, LOADS, analytic_snow(TRUE, rng), 330.0, 0.2, "points")
+
+
+def evaluator(tgt, seed=1):
+    rng = np.random.default_rng(seed)
+
+    def evaluate(values):
+        z = analytic_snow(values, rng)
+        return evaluation(values, {"sinkage_m": z.tolist(), "equilibrium": [True] * len(z)}, tgt, 330.0, 0.0)
+
+    return evaluate
+
+
+def test_misfit_is_the_rms_log_error():
+    tgt = target()
+    z = tgt.sinkage_m * np.array([1.05, 1, 1, 1, 1, 0.95])
+    assert misfit(z, tgt) == pytest.approx(math.sqrt((math.log(1.05) ** 2 + math.log(0.95) ** 2) / 6))
+    assert misfit(tgt.sinkage_m, tgt) == 0.0
+    # the density term counts as one more point when weighted, not at all when not
+    assert misfit(tgt.sinkage_m, tgt, 363.0, 1.0) == pytest.approx(math.log(1.1) / math.sqrt(7))
+    assert misfit(tgt.sinkage_m, tgt, 363.0, 0.0) == 0.0
+
+
+def test_synthetic_snow_is_recovered():
+    tgt = target(noise_seed=7)
+    state = new_state(PARAMS, evaluations=15, batch=2, initial=6, seed=3)
+    lines, rounds = [], []
+    ev = evaluator(tgt)
+
+    def evaluate(values):
+        rounds.append(len(lines))  # evaluations logged before this one: its round's start
+        return ev(values)
+
+    state = run_search(state, evaluate, log=lines.append)
+    assert len(state["evaluations"]) == 15 and len(lines) == 15
+    # the rounds the workflow's jobs are laid out in: 7 batches of 2, then the polish step
+    assert round_sizes(15, 2, True) == [2] * 7 + [1]
+    assert [rounds.count(k) for k in sorted(set(rounds))] == round_sizes(15, 2, True)
+    assert lines[-1].startswith("evaluation 15 of 15: misfit") and "best so far" in lines[-1]
+    b = best(state)
+    # the LHS start is not already the answer: the GP rounds improved on it
+    assert b["k"] > 6 and b["misfit"] < min(e["misfit"] for e in state["evaluations"][:6])
+    # the snow's plate response recovered within 5 % at every point (noise-free, best against true)
+    z = analytic_snow(b["values"])
+    assert np.max(np.abs(z / analytic_snow(TRUE) - 1)) < 0.05
+    fit = local_fit(state)
+    for p in PARAMS:
+        q = fit["parameters"][p.key]
+        lo, hi = q["interval"]
+        assert lo < TRUE[p.key] < hi, (p.key, q)
+        # a stated uncertainty that means something: under half the searched log range
+        assert math.log(hi / lo) < 0.5 * math.log(p.high / p.low), (p.key, q)
+    # the elasticities have the stand-in's signs: a stiffer bond sinks less at every point
+    assert all(s < 0 for s in fit["parameters"]["snow.bonds.young_modulus_Pa"]["sensitivity"])
+
+
+def test_a_search_resumes_from_its_saved_state():
+    tgt = target(noise_seed=7)
+    ev = evaluator(tgt)
+    state = new_state(PARAMS, evaluations=10, batch=3, initial=5, seed=5)
+    for _ in range(3):
+        state = tell(state, [ev(v) for v in ask(state)])
+    saved = json.loads(json.dumps(state))  # the state file's round trip
+    assert ask(saved) == ask(state)        # the next round is what an uninterrupted search asks
+    assert len(ask(saved, 5)) == 1  # never past the budget
+    e = saved["evaluations"][-1]
+    assert progress_line(saved, e).startswith("evaluation 9 of 10: misfit")
+
+
+def test_too_few_evaluations_for_an_interval_is_refused():
+    tgt = target()
+    state = new_state(PARAMS, evaluations=3, batch=3, initial=3, seed=0)
+    state = tell(state, [evaluator(tgt)(v) for v in ask(state)])
+    with pytest.raises(ValueError, match="at least 4 evaluations"):
+        local_fit(state)

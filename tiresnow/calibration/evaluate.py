@@ -1,0 +1,106 @@
+"""One evaluation of a candidate snow: its plate bed, the plate rig at every target plate size and
+load, the response and its misfit.
+
+The rig is the study's own (:func:`tiresnow.rigs.run_plate_test`, every ``plate_test`` setting:
+damping, ramp, rest criteria) on a bed of the calibration's footprint
+(``calibration.bed_length_m`` x ``bed_width_m``, ``calibration.plate_symmetry``) and the measured
+snow's depth (``calibration.target.depth_m``); no unload step, no recording.
+
+The bed: the bonds are glued onto a settled bed (tiresnow/dem/packing.py), so when every moving
+parameter only changes the bonds or the sintered necks (``REBOND_KEYS``, with
+``snow.removed_fraction`` = 0) one bed packed with the base snow is re-bonded for each candidate
+(:func:`rebond`): the grains are where a fresh packing with the candidate would put them, the
+bond pairs are the same, only the bond model differs. Otherwise each evaluation packs its own bed.
+"""
+
+from __future__ import annotations
+
+import copy
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from .parameters import parameters_from_config, rebond_only, with_values
+from .search import misfit, residuals
+from .targets import PlateTarget, target_from_config
+
+__all__ = ["calibration_rig_config", "shares_bed", "rebond", "evaluate_plates", "evaluation"]
+
+
+def calibration_rig_config(cfg) -> dict:
+    """The plate rig's config for the calibration runs, from a validated study config."""
+    cal = cfg["calibration"]
+    target = target_from_config(cal)
+    out = {k: copy.deepcopy(cfg[k]) for k in ("snow", "steel", "rubber", "contact", "plate_test", "dem", "recording")}
+    out["plate_test"].update(radii_m=target.radii, loads_N=target.loads, bed_length_m=cal["bed_length_m"],
+                             bed_width_m=cal["bed_width_m"], bed_depth_m=target.depth_m,
+                             symmetry=cal["plate_symmetry"], bed_repeats=1, tire_depth_series=False,
+                             control_deep_bed=False, seed=cal["bed_seed"])
+    out["plate_test"]["unload"] = dict(out["plate_test"]["unload"], enabled=False)
+    out["recording"] = dict(out["recording"], enabled=False)
+    return out
+
+
+def shares_bed(cfg) -> bool:
+    """Whether the evaluations re-bond one shared bed (see the module docs)."""
+    return rebond_only(parameters_from_config(cfg["calibration"])) and cfg["snow"]["removed_fraction"] == 0
+
+
+def rebond(bed, cfg):
+    """``bed`` with the bond model of ``cfg``'s snow (same grains, same bond pairs)."""
+    from tiresnow.rigs.snow import bond_model
+
+    model = bond_model(cfg)
+    if (model is None) != (bed.bond_model is None) or (model is not None and model.gap_tolerance != bed.bond_model.gap_tolerance):
+        raise ValueError("rebond: the candidate's bonds would glue other pairs (bonds switched on/off or "
+                         "gap_tolerance changed); pack its own bed")
+    return replace(bed, bond_model=model)
+
+
+def evaluate_plates(rig_cfg, target: PlateTarget, bed, out_dir, log=print) -> dict:
+    """Run the plate rig at every target point on ``bed``; each run's files go to
+    ``out_dir/radius<r>m_load<F>N/``. Returns the response (lists in target order)."""
+    from tiresnow.rigs import run_plate_test
+
+    out_dir = Path(out_dir)
+    runs = []
+    for r, f in zip(target.radius_m, target.load_N):
+        d = out_dir / f"radius{r:g}m_load{f:g}N"
+        s = run_plate_test(rig_cfg, bed, float(r), float(f), d, progress=False)
+        runs.append(s)
+        log(f"  plate r = {r:g} m, F = {f:g} N: sinkage {1e3 * s['sinkage_m']:.2f} mm, at rest {s['equilibrium']}, "
+            f"{s['wall_time_s']:.0f} s")
+    return {"sinkage_m": [s["sinkage_m"] for s in runs], "equilibrium": [s["equilibrium"] for s in runs],
+            "bonds_broken": [s["bonds_broken"] for s in runs], "bonds_sintered": [s["bonds_sintered"] for s in runs],
+            "overlap_ratio_p90": [s.get("overlap_ratio_p90") for s in runs],
+            "wall_time_s": float(sum(s["wall_time_s"] for s in runs))}
+
+
+def evaluation(values, response, target, bulk_density_kg_m3, density_weight) -> dict:
+    """The record the search stores for one evaluation."""
+    res = residuals(response["sinkage_m"], target, bulk_density_kg_m3, density_weight)
+    return {"values": dict(values), "misfit": misfit(response["sinkage_m"], target, bulk_density_kg_m3, density_weight),
+            "residuals": res.tolist(), "bulk_density_kg_m3": bulk_density_kg_m3,
+            "max_rel_error": float(np.max(np.abs(np.asarray(response["sinkage_m"]) / target.sinkage_m - 1.0))),
+            **response}
+
+
+def candidate_config(rig_cfg, values) -> dict:
+    return with_values(rig_cfg, values)
+
+
+def run_evaluation(rig_cfg, target, values, out_dir, density_weight, shared_bed=None, log=print) -> dict:
+    """One evaluation end to end: the candidate's bed (re-bonded ``shared_bed``, or packed), its
+    plate runs, its record (:func:`evaluation`)."""
+    from tiresnow.rigs import make_plate_bed
+
+    t0 = time.perf_counter()
+    cfg = candidate_config(rig_cfg, values)
+    bed = rebond(shared_bed, cfg) if shared_bed is not None else make_plate_bed(cfg)
+    response = evaluate_plates(cfg, target, bed, out_dir, log=log)
+    rec = evaluation(values, response, target, float(bed.bulk_density()), density_weight)
+    rec["wall_time_s"] = float(time.perf_counter() - t0)
+    rec["n_particles"] = int(bed.n_particles)
+    return rec

@@ -1,0 +1,163 @@
+"""Which snow micro-parameters a calibration moves, their bounds, and the configs they make.
+
+``calibration.parameters`` is a short list of ``{key, low, high, scale}``: ``key`` a dotted config
+path to a number under ``snow.`` (e.g. ``snow.bonds.young_modulus_Pa``), searched in
+``[low, high]`` on a ``log`` or ``linear`` scale; every other key stays as configured.
+
+:func:`check_calibration` refuses, in one line naming the key, a path that is not a number in the
+config, bounds out of order, a bound the key's own schema range (or a cross-key rule) refuses, and
+targets the search cannot fit (fewer points than parameters plus one, one plate size only, a plate
+wider than the calibration bed).
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import dataclass
+
+__all__ = ["Parameter", "parameters_from_config", "get_key", "with_values", "check_calibration",
+           "REBOND_KEYS", "rebond_only"]
+
+# keys that change only the bonds glued onto a settled bed (or the necks sintered during a run):
+# the settled grains (tiresnow/dem/packing.py steps 1-3) do not depend on them, so one packed bed
+# can be re-bonded for every evaluation (snow.removed_fraction = 0 only: with it the skeleton
+# settles again on its bonds)
+REBOND_KEYS = frozenset({
+    "snow.bonds.young_modulus_Pa", "snow.bonds.stiffness_ratio", "snow.bonds.radius_ratio",
+    "snow.bonds.tensile_strength_Pa", "snow.bonds.shear_strength_Pa", "snow.bonds.compressive_strength_Pa",
+    "snow.bonds.damping", "snow.pressure_sintering.pressure_Pa", "snow.pressure_sintering.young_modulus_Pa",
+    "snow.pressure_sintering.radius_ratio", "snow.pressure_sintering.interval_s",
+})
+
+
+@dataclass(frozen=True)
+class Parameter:
+    key: str
+    low: float
+    high: float
+    scale: str = "log"
+
+    @property
+    def log(self) -> bool:
+        return self.scale == "log"
+
+    def to_unit(self, value) -> float:
+        """``value`` mapped onto [0, 1] (log or linear in the bounds)."""
+        if self.log:
+            return (math.log(value) - math.log(self.low)) / (math.log(self.high) - math.log(self.low))
+        return (value - self.low) / (self.high - self.low)
+
+    def from_unit(self, u) -> float:
+        if self.log:
+            return math.exp(math.log(self.low) + u * (math.log(self.high) - math.log(self.low)))
+        return self.low + u * (self.high - self.low)
+
+    def transform(self, value) -> float:
+        """The coordinate the local fit is linear in: ln(value) on a log scale, else value."""
+        return math.log(value) if self.log else float(value)
+
+    def to_dict(self) -> dict:
+        return {"key": self.key, "low": self.low, "high": self.high, "scale": self.scale}
+
+
+def parameters_from_config(cal) -> list[Parameter]:
+    return [Parameter(p["key"], float(p["low"]), float(p["high"]), p.get("scale", "log")) for p in cal["parameters"]]
+
+
+def get_key(cfg, key):
+    node = cfg
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            raise KeyError(key)
+        node = node[part]
+    return node
+
+
+def with_values(cfg, values: dict) -> dict:
+    """A copy of ``cfg`` with each dotted key of ``values`` set."""
+    out = copy.deepcopy(cfg)
+    for key, value in values.items():
+        node = out
+        parts = key.split(".")
+        for part in parts[:-1]:
+            node = node[part]
+        node[parts[-1]] = float(value)
+    return out
+
+
+def rebond_only(params) -> bool:
+    """Whether every parameter only re-bonds a settled bed (see ``REBOND_KEYS``)."""
+    return all(p.key in REBOND_KEYS for p in params)
+
+
+def check_calibration(cfg, check_study) -> None:
+    """The cross-key checks of ``cfg['calibration']``; ``check_study(cfg)`` is the rest of the
+    config's cross-key checks (run on the config at each bound). Raises ``ConfigError``."""
+    from tiresnow.config import ConfigError, _FillingValidator, _describe, _error_order, load_schema
+
+    cal = cfg["calibration"]
+    params = parameters_from_config(cal)
+    if not params:
+        raise ConfigError("calibration.parameters: at least one parameter must move", "calibration.parameters")
+    seen = set()
+    schema = None
+    for i, p in enumerate(params):
+        where = f"calibration.parameters[{i}]"
+        if p.key in seen:
+            raise ConfigError(f"{where}.key = {p.key!r} is listed twice", f"{where}.key")
+        seen.add(p.key)
+        if not p.key.startswith("snow."):
+            raise ConfigError(f"{where}.key = {p.key!r}: only snow micro-parameters (keys under snow.) move",
+                              f"{where}.key")
+        try:
+            value = get_key(cfg, p.key)
+        except KeyError:
+            raise ConfigError(f"{where}.key = {p.key!r} is not a key of the config", f"{where}.key") from None
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{where}.key = {p.key!r} is not a number (got {value!r})", f"{where}.key")
+        if p.key == "snow.particle_radius_m":
+            raise ConfigError(f"{where}.key: snow.particle_radius_m is the resolution, not a property of the snow",
+                              f"{where}.key")
+        if not p.low < p.high:
+            raise ConfigError(f"{where}: low = {p.low:g} must be below high = {p.high:g}", f"{where}.low")
+        if p.log and p.low <= 0:
+            raise ConfigError(f"{where}.low = {p.low:g}: a log scale needs low > 0 (or scale: linear)", f"{where}.low")
+        schema = load_schema() if schema is None else schema
+        for side, bound in (("low", p.low), ("high", p.high)):
+            trial = with_values({k: v for k, v in cfg.items() if k != "calibration"}, {p.key: bound})
+            errors = sorted(_FillingValidator(schema).iter_errors(trial), key=_error_order)
+            try:
+                if errors:
+                    raise _describe(errors[0])
+                check_study(trial)
+            except ConfigError as err:
+                raise ConfigError(f"{where}.{side} = {bound:g} is not a valid {p.key}: {err}", f"{where}.{side}") from None
+    from .targets import target_from_config
+
+    if cal["target"]["source"] == "points":
+        for i, pt in enumerate(cal["target"]["points"]):
+            if ("load_N" in pt) == ("pressure_Pa" in pt):
+                raise ConfigError(f"calibration.target.points[{i}]: give exactly one of load_N or pressure_Pa",
+                                  f"calibration.target.points[{i}]")
+    target = target_from_config(cal)
+    if len(target.radii) < 2:
+        raise ConfigError("calibration.target: at least two plate sizes are needed (one size cannot tell k_c "
+                          "from k_phi)", "calibration.target")
+    if len(target.loads) < 2:
+        raise ConfigError("calibration.target: at least two loads are needed", "calibration.target")
+    extra = 1 if cal["density_weight"] > 0 else 0
+    if len(target) + extra <= len(params):
+        raise ConfigError(f"calibration.target: {len(target)} points cannot fix {len(params)} parameters "
+                          f"(at least {len(params) + 1 - extra} needed)", "calibration.target")
+    span = min(cal["bed_length_m"], cal["bed_width_m"])
+    if 2.0 * max(target.radii) >= span:
+        raise ConfigError(f"calibration.bed_length_m / bed_width_m = {span:g} m must exceed the largest plate "
+                          f"diameter {2 * max(target.radii):g} m", "calibration.bed_length_m")
+    s = cal["search"]
+    if s["batch"] > s["evaluations"]:
+        raise ConfigError(f"calibration.search.batch = {s['batch']} must not exceed calibration.search.evaluations = "
+                          f"{s['evaluations']}", "calibration.search.batch")
+    if s["initial"] > s["evaluations"]:
+        raise ConfigError(f"calibration.search.initial = {s['initial']} must not exceed calibration.search.evaluations"
+                          f" = {s['evaluations']}", "calibration.search.initial")

@@ -1,0 +1,154 @@
+"""The search: Bayesian optimisation (a Gaussian-process surrogate) over the moving parameters,
+in rounds of ``batch`` evaluations, with its whole state a plain JSON-ready dict.
+
+Optimiser: ``skopt.Optimizer`` (scikit-optimize): a GP surrogate with a fitted white-noise term
+(DEM plate sinkage is noisy at grain scale), expected improvement, and ``ask(n_points=q)`` with the
+constant-liar strategy for a batch of q points evaluated in parallel; the first ``initial``
+points are a Latin hypercube; the last evaluation is a Gauss-Newton polish step (:func:`ask`). The state is the evaluations themselves (parameter values, misfit,
+the response): :func:`ask` rebuilds the optimiser from them (``tell`` them all, same seed), so a
+search resumes from its saved state file, and nothing of the optimiser's internals is stored.
+
+Misfit of one evaluation (:func:`misfit`): the root mean square of the log errors
+ln(z_DEM / z_measured) over the target points, plus ``density_weight`` x ln(rho_DEM / rho_measured)
+as one more term (0: the density is reported, not fitted). A log error of 0.05 is a 5 % error.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+
+from .parameters import Parameter
+
+__all__ = ["new_state", "round_sizes", "ask", "tell", "misfit", "residuals", "best", "progress_line", "SINKAGE_FLOOR_M"]
+
+SINKAGE_FLOOR_M = 1e-6  # a DEM plate that did not sink at all counts as 1 um (its log error stays finite)
+
+
+def residuals(sinkage_m, target, bulk_density_kg_m3=None, density_weight=0.0) -> np.ndarray:
+    """Log errors of one evaluation's response against the target (and the weighted density term)."""
+    z = np.maximum(np.asarray(sinkage_m, float), SINKAGE_FLOOR_M)
+    r = np.log(z / target.sinkage_m)
+    if density_weight > 0 and bulk_density_kg_m3 is not None:
+        r = np.append(r, density_weight * math.log(bulk_density_kg_m3 / target.bulk_density_kg_m3))
+    return r
+
+
+def misfit(sinkage_m, target, bulk_density_kg_m3=None, density_weight=0.0) -> float:
+    r = residuals(sinkage_m, target, bulk_density_kg_m3, density_weight)
+    return float(np.sqrt(np.mean(r**2)))
+
+
+def new_state(params: list[Parameter], *, evaluations: int, batch: int, initial: int, seed: int,
+              polish: bool = True) -> dict:
+    return {"parameters": [p.to_dict() for p in params], "evaluations_planned": int(evaluations),
+            "batch": int(batch), "initial": int(initial), "seed": int(seed), "polish": bool(polish),
+            "evaluations": []}
+
+
+def round_sizes(evaluations: int, batch: int, polish: bool = True) -> list[int]:
+    """Evaluations per round: batches of ``batch`` and, with ``polish``, a last round of one (the
+    Gauss-Newton step to the linearised optimum, :func:`ask`)."""
+    n = evaluations - (1 if polish else 0)
+    sizes = [batch] * (n // batch) + ([n % batch] if n % batch else [])
+    return sizes + ([1] if polish else [])
+
+
+def _params(state):
+    return [Parameter(**p) for p in state["parameters"]]
+
+
+def _optimizer(state):
+    from skopt import Optimizer
+    from skopt.space import Real
+    from skopt.utils import cook_estimator
+
+    space = [Real(p.low, p.high, prior="log-uniform" if p.log else "uniform", name=p.key) for p in _params(state)]
+    # skopt's own GP (Matern 5/2 + white noise, normalised y), one hyper-parameter start per fit; the
+    # acquisition maximised over 5000 random candidates: the optimiser's cost stays well below a
+    # second per round, against minutes per DEM evaluation
+    gp = cook_estimator("GP", space=space, random_state=state["seed"], noise="gaussian", n_restarts_optimizer=0)
+    opt = Optimizer(space, base_estimator=gp, n_initial_points=state["initial"], initial_point_generator="lhs",
+                    acq_func="EI", acq_optimizer="sampling", random_state=state["seed"],
+                    acq_optimizer_kwargs={"n_points": 5000})
+    done = state["evaluations"]
+    if done:
+        with warnings.catch_warnings():  # the GP's kernel bounds warn on tiny or repeated data
+            warnings.simplefilter("ignore")
+            opt.tell([[e["values"][p.key] for p in _params(state)] for e in done], [e["misfit"] for e in done])
+    return opt
+
+
+def ask(state, n: int | None = None, polish_step: bool | None = None) -> list[dict]:
+    """The next ``n`` (default: the batch, at most what is left of the budget) parameter sets,
+    each ``{key: value}``, from the evaluations in ``state``. With ``state['polish']`` the last
+    evaluation of the budget is the polish step: the linearised least-squares optimum of the
+    evaluations near the best (:func:`~tiresnow.calibration.interval.local_fit`; the best evaluated
+    point is biased by its own noise, the plane through its neighbours averages it), inside the
+    bounds. ``polish_step`` True / False asks for it / for GP points whatever the budget says (the
+    workflow's rounds know which they are)."""
+    done = len(state["evaluations"])
+    polish = bool(state.get("polish"))
+    left = state["evaluations_planned"] - done
+    if polish_step is None:
+        if left <= 0:
+            return []
+        polish_step = polish and left == 1
+        n = min(state["batch"] if n is None else n, left - (1 if polish and left > 1 else 0))
+    if polish_step:
+        point = _polish_point(state)
+        if point is not None:
+            return [point]
+        n = 1
+    n = state["batch"] if n is None else n
+    if n <= 0:
+        return []
+    opt = _optimizer(state)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        xs = opt.ask(n_points=n, strategy="cl_min") if n > 1 else [opt.ask()]
+    keys = [p.key for p in _params(state)]
+    return [{k: float(v) for k, v in zip(keys, x)} for x in xs]
+
+
+def _polish_point(state):
+    from .interval import local_fit
+
+    try:
+        fit = local_fit(state)
+    except ValueError:
+        return None  # too few evaluations or not identified: the GP proposes instead
+    out = {}
+    for p in _params(state):
+        out[p.key] = float(min(max(fit["parameters"][p.key]["linearised_optimum"], p.low), p.high))
+    return out
+
+
+def tell(state, evaluations: list[dict]) -> dict:
+    """A new state with ``evaluations`` appended; each a dict with ``values`` ({key: value}),
+    ``misfit`` and whatever else it measured (the response). Numbered k = 1, 2, ... in order."""
+    out = dict(state, evaluations=list(state["evaluations"]))
+    for e in evaluations:
+        if not math.isfinite(e["misfit"]):
+            raise ValueError(f"evaluation {e.get('values')} has a non-finite misfit {e['misfit']!r}")
+        out["evaluations"].append(dict(e, k=len(out["evaluations"]) + 1))
+    return out
+
+
+def best(state) -> dict:
+    """The evaluation of least misfit (the search's answer; it was measured, not predicted)."""
+    if not state["evaluations"]:
+        raise ValueError("no evaluation yet")
+    return min(state["evaluations"], key=lambda e: e["misfit"])
+
+
+def progress_line(state, e) -> str:
+    """One log line for evaluation ``e`` of ``state``: k of N, its misfit, the best so far."""
+    upto = [x for x in state["evaluations"] if x["k"] <= e["k"]]
+    b = min(upto, key=lambda x: x["misfit"])
+    vals = "  ".join(f"{k.rsplit('.', 1)[-1] if k.count('.') < 2 else k.split('.', 1)[1]}={v:.4g}"
+                     for k, v in e["values"].items())
+    return (f"evaluation {e['k']} of {state['evaluations_planned']}: misfit {e['misfit']:.4f} ({vals})  "
+            f"best so far {b['misfit']:.4f} (evaluation {b['k']})")
