@@ -173,7 +173,7 @@ def _error_order(err):
     return (len(list(err.absolute_path)), list(map(str, err.absolute_path)))
 
 
-def check_consistency(cfg: Mapping) -> None:
+def check_consistency(cfg: Mapping, schema: Mapping | None = None) -> None:
     """Cross-key checks a schema cannot state; raises :class:`ConfigError` naming the key. The
     ``calibration`` section's (:func:`tiresnow.calibration.check_calibration`) run each moving
     parameter's bounds through the schema and the study's checks."""
@@ -181,7 +181,7 @@ def check_consistency(cfg: Mapping) -> None:
     if "calibration" in cfg:
         from tiresnow.calibration.parameters import check_calibration
 
-        check_calibration(cfg, _check_study)
+        check_calibration(cfg, _check_study, schema)
 
 
 def _check_study(cfg: Mapping) -> None:
@@ -228,7 +228,7 @@ def validate_config(cfg: Mapping, schema: Mapping | None = None) -> dict:
         first = _describe(errors[0])
         more = f" (and {len(errors) - 1} more problem{'s' if len(errors) > 2 else ''})" if len(errors) > 1 else ""
         raise ConfigError(f"{first}{more}", first.path)
-    check_consistency(out)
+    check_consistency(out, schema)
     return out
 
 

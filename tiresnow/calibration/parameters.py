@@ -86,22 +86,39 @@ def with_values(cfg, values: dict) -> dict:
     return out
 
 
+def _key_schema(schema, key):
+    """The schema of a dotted key (following local $refs), or None."""
+    node = schema
+    for part in key.split("."):
+        node = node.get("properties", {}).get(part)
+        if node is None:
+            return None
+        if "$ref" in node:
+            target = schema
+            for ref in node["$ref"].lstrip("#/").split("/"):
+                target = target[ref]
+            node = {**target, **{k: v for k, v in node.items() if k != "$ref"}}
+    return node
+
+
 def rebond_only(params) -> bool:
     """Whether every parameter only re-bonds a settled bed (see ``REBOND_KEYS``)."""
     return all(p.key in REBOND_KEYS for p in params)
 
 
-def check_calibration(cfg, check_study) -> None:
+def check_calibration(cfg, check_study, schema=None) -> None:
     """The cross-key checks of ``cfg['calibration']``; ``check_study(cfg)`` is the rest of the
-    config's cross-key checks (run on the config at each bound). Raises ``ConfigError``."""
-    from tiresnow.config import ConfigError, _FillingValidator, _describe, _error_order, load_schema
+    config's cross-key checks (run on the config at each bound), ``schema`` the config schema
+    (read when not given). Raises ``ConfigError``."""
+    from jsonschema import Draft202012Validator
+
+    from tiresnow.config import ConfigError, _error_order, _range, load_schema
 
     cal = cfg["calibration"]
     params = parameters_from_config(cal)
     if not params:
         raise ConfigError("calibration.parameters: at least one parameter must move", "calibration.parameters")
     seen = set()
-    schema = None
     for i, p in enumerate(params):
         where = f"calibration.parameters[{i}]"
         if p.key in seen:
@@ -124,12 +141,13 @@ def check_calibration(cfg, check_study) -> None:
         if p.log and p.low <= 0:
             raise ConfigError(f"{where}.low = {p.low:g}: a log scale needs low > 0 (or scale: linear)", f"{where}.low")
         schema = load_schema() if schema is None else schema
+        sub = _key_schema(schema, p.key)
         for side, bound in (("low", p.low), ("high", p.high)):
             trial = with_values({k: v for k, v in cfg.items() if k != "calibration"}, {p.key: bound})
-            errors = sorted(_FillingValidator(schema).iter_errors(trial), key=_error_order)
+            errors = sorted(Draft202012Validator(sub).iter_errors(float(bound)), key=_error_order) if sub else []
             try:
                 if errors:
-                    raise _describe(errors[0])
+                    raise ConfigError(f"{p.key} = {bound:g} is out of range; allowed: {_range(sub)}", p.key)
                 check_study(trial)
             except ConfigError as err:
                 raise ConfigError(f"{where}.{side} = {bound:g} is not a valid {p.key}: {err}", f"{where}.{side}") from None

@@ -92,9 +92,11 @@ def report_text(summary) -> str:
                 "| key | searched | best (preset) | linearised optimum | interval | sensitivity |", "|---|---|---|---|---|---|"]
         for p in summary["parameters"]:
             q = fit["parameters"][p["key"]]
+            lo, hi = q["interval"]
+            iv = (f"{lo:.4g}-{hi:.4g}" if not (lo < p["low"] and hi > p["high"])
+                  else f"not identified: {lo:.3g}-{hi:.3g} spans the bounds")
             out.append(f"| {p['key']} | {p['low']:.4g}-{p['high']:.4g} ({p['scale']}) | {q['best']:.4g} | "
-                       f"{q['linearised_optimum']:.4g} | {q['interval'][0]:.4g}-{q['interval'][1]:.4g} | "
-                       f"{q['sensitivity_rms']:.3g} |")
+                       f"{q['linearised_optimum']:.4g} | {iv} | {q['sensitivity_rms']:.3g} |")
     else:
         out.append(f"No intervals: {fit['error']}")
         out += [f"- {k} = {v:.4g}" for k, v in b["values"].items()]

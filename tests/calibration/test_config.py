@@ -1,0 +1,93 @@
+"""The calibration section: targets as given, bad input refused in one line naming the key, the
+presets valid, and the calibrate_snow stage laid out as rounds of jobs (dry run)."""
+
+from __future__ import annotations
+
+import math
+import re
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from tiresnow.calibration import bekker_sinkage, target_from_config
+from tiresnow.calibration.evaluate import calibration_rig_config, shares_bed
+from tiresnow.config import DEFAULT_CONFIG_PATH, ROOT, ConfigError, check_fidelity, load_config
+
+pytestmark = pytest.mark.workflow
+
+POINTS = [{"radius_m": 0.1, "load_N": 1000, "sinkage_m": 0.004}, {"radius_m": 0.1, "pressure_Pa": 95492.97, "sinkage_m": 0.012},
+          {"radius_m": 0.15, "load_N": 1000, "sinkage_m": 0.002}, {"radius_m": 0.15, "load_N": 3000, "sinkage_m": 0.006}]
+
+
+def test_bekker_target_is_the_law_at_its_plates_and_loads():
+    t = target_from_config(load_config()["calibration"])
+    assert len(t) == 6 and t.radii == [0.10, 0.15] and t.loads == [1000.0, 3000.0, 5000.0]
+    # Bekker's law by hand at r = 0.1 m, 3 kN: p = F / (pi r^2) = (k_c / r + k_phi) z^n
+    z = t.sinkage_m[(t.radius_m == 0.1) & (t.load_N == 3000)][0]
+    assert 3000 / (math.pi * 0.01) == pytest.approx((4.3e5 / 0.1 + 6.2e6) * z**1.18)
+    assert np.all(np.diff(bekker_sinkage(4.3e5, 6.2e6, 1.18, 0.1, [1e3, 3e3, 5e3])) > 0)
+
+
+def test_points_target_takes_a_load_or_a_pressure():
+    cfg = load_config(overrides={"calibration": {"target": {"source": "points", "points": POINTS}}})
+    t = target_from_config(cfg["calibration"])
+    assert t.load_N.tolist() == pytest.approx([1000, 3000, 1000, 3000], rel=1e-6)  # 95.5 kPa on r = 0.1 m is 3 kN
+    rig = calibration_rig_config(cfg)
+    assert rig["plate_test"]["radii_m"] == [0.1, 0.15] and rig["plate_test"]["bed_depth_m"] == 0.2
+    assert rig["plate_test"]["unload"]["enabled"] is False and rig["recording"]["enabled"] is False
+
+
+@pytest.mark.parametrize("override, path", [
+    ({"parameters": [{"key": "snow.bonds.youngs_Pa", "low": 1e5, "high": 1e6}]}, "calibration.parameters[0].key"),
+    ({"parameters": [{"key": "snow.rolling_model", "low": 1, "high": 2}]}, "calibration.parameters[0].key"),
+    ({"parameters": [{"key": "snow.friction", "low": 0.9, "high": 0.5, "scale": "linear"}]}, "calibration.parameters[0].low"),
+    ({"parameters": [{"key": "snow.friction", "low": 0.5, "high": 3.0}]}, "calibration.parameters[0].high"),  # schema: <= 2
+    ({"parameters": [{"key": "snow.friction", "low": 0.0, "high": 1.0}]}, "calibration.parameters[0].low"),  # log needs > 0
+    ({"target": {"bekker": {"radii_m": [0.1, 0.4]}}}, "calibration.bed_length_m"),
+    ({"target": {"source": "points", "points": POINTS[:2]}}, "calibration.target"),  # one plate size
+    ({"target": {"source": "points", "points": [dict(POINTS[0], pressure_Pa=1e5)] + POINTS[1:]}},
+     "calibration.target.points[0]"),
+    ({"search": {"batch": 20}}, "calibration.search.batch"),
+    ({"target": {"depth_m": 0.05}}, "calibration.target"),  # under 6 grain diameters: the rig's floor
+])
+def test_bad_calibration_is_one_line_naming_the_key(override, path):
+    with pytest.raises(ConfigError) as err:
+        check_fidelity(load_config(overrides={"calibration": override}))
+    assert err.value.path == path and "\n" not in str(err.value)
+
+
+@pytest.mark.parametrize("preset", sorted(p.name for p in (ROOT / "config" / "snow").glob("*.yaml")))
+def test_snow_presets_are_valid_overlays(preset):
+    cfg = load_config(DEFAULT_CONFIG_PATH, ROOT / "config" / "snow" / preset)
+    assert cfg["run"] != "default"
+
+
+def test_the_default_snow_preset_is_the_default_snow():
+    raw = yaml.safe_load(DEFAULT_CONFIG_PATH.read_text())
+    preset = yaml.safe_load((ROOT / "config" / "snow" / "pressure_sintered.yaml").read_text())
+    assert preset["snow"] == raw["snow"]
+
+
+def test_the_bed_is_shared_only_when_the_parameters_only_rebond_it():
+    assert shares_bed(load_config())
+    cfg = load_config(overrides={"calibration": {"parameters": [
+        {"key": "snow.removed_fraction", "low": 0.0, "high": 0.3, "scale": "linear"},
+        {"key": "snow.bonds.young_modulus_Pa", "low": 3e5, "high": 5e6}]}})
+    assert not shares_bed(cfg)
+
+
+def test_calibrate_snow_is_rounds_of_jobs():
+    def dry(*args):
+        proc = subprocess.run(["snakemake", "-n", "--forceall", "--cores", "2", *args], cwd=ROOT, capture_output=True,
+                              text=True, timeout=300)
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        block = (proc.stdout + proc.stderr).split("Job stats:", 1)[1]
+        return dict((m[1], int(m[2])) for m in re.finditer(r"^(\w+)\s+(\d+)$", block, re.M))
+
+    counts = dry("calibrate_snow")
+    # 15 evaluations: 7 rounds of 2 and the polish step, one bed re-bonded for all of them
+    assert counts["calibration_evaluate"] == 15 and counts["calibration_ask"] == 8 == counts["calibration_tell"]
+    assert counts["calibration_bed"] == 1 and counts["calibration_report"] == 1
