@@ -27,6 +27,7 @@ include: "workflow/rules/shear_common.smk"
 include: "workflow/rules/shear.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/snow_calibration_common.smk"
 include: "workflow/rules/snow_calibration.smk"
 
 
