@@ -1,0 +1,133 @@
+"""Does the calibration recover a known snow? Targets from the DEM at known parameters, the search
+started from a Latin hypercube over the bounds, the same driver as `snakemake calibrate_snow`.
+
+The "measured" snow is the DEM snow at TRUE parameters, its plates run on a bed of another seed
+than the calibration bed (so the target carries the bed-to-bed scatter a real measurement would);
+the search then runs on the calibration bed (tiresnow.calibration.run_search with
+tiresnow.calibration.evaluate.run_evaluation: ask a batch, evaluate, tell, the polish step). It
+prints one line per evaluation, then: the best evaluation's response against the target and
+against the truth's response on the calibration bed (one more evaluation, the reference), each
+parameter's best value, interval and whether it holds the truth, and the wall time.
+
+    python benchmarks/calibration_recovery.py                 # the default calibration domains
+    python benchmarks/calibration_recovery.py --domain small  # the rig tests' quarter bed (0.36 m, 4-6 plates of
+                                                              # r 0.07 / 0.1 m): minutes instead of hours
+    [--evaluations N] [--batch Q] [--true KEY=VALUE ...] [--target-seed S] [--configfile F]
+
+One numba thread per process (NUMBA_NUM_THREADS=1 recommended); evaluations run one after another.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import tempfile
+import time
+
+import numba
+import numpy as np
+import yaml
+
+from tiresnow.calibration import new_state, parameters_from_config, run_search, target_from_config
+from tiresnow.calibration.evaluate import calibration_rig_config, evaluate_plates, rebond, run_evaluation, shares_bed
+from tiresnow.calibration.interval import local_fit
+from tiresnow.calibration.parameters import with_values
+from tiresnow.calibration.search import best
+from tiresnow.calibration.targets import PlateTarget
+from tiresnow.config import ConfigError, DEFAULT_CONFIG_PATH, check_fidelity, load_config, merge
+
+SMALL = {"plate_test": {"max_time_s": 0.6, "load_ramp_s": 0.1},
+         "calibration": {"target": {"depth_m": 0.085, "bekker": {"radii_m": [0.07, 0.1], "loads_N": [500, 1000, 1500]}},
+                         "bed_length_m": 0.36, "bed_width_m": 0.36, "plate_symmetry": "quarter"}}
+TRUE = {"snow.bonds.young_modulus_Pa": 2.0e6, "snow.pressure_sintering.pressure_Pa": 1.0e6}
+
+
+def parse_true(text):
+    key, _, value = text.partition("=")
+    return key, float(value)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--domain", choices=["default", "small"], default="default")
+    ap.add_argument("--configfile", action="append", default=[])
+    ap.add_argument("--evaluations", type=int)
+    ap.add_argument("--batch", type=int)
+    ap.add_argument("--true", type=parse_true, action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--target-seed", type=int, default=1, help="seed of the bed the target plates run on")
+    args = ap.parse_args(argv)
+    over = SMALL if args.domain == "small" else {}
+    search = {k: v for k, v in (("evaluations", args.evaluations), ("batch", args.batch)) if v is not None}
+    if search:
+        over = merge(over, {"calibration": {"search": search}})
+    try:
+        cfg = load_config(DEFAULT_CONFIG_PATH, *args.configfile, overrides=over)
+        check_fidelity(cfg)
+    except ConfigError as err:
+        sys.exit(f"calibration_recovery: {err}")
+    true = dict(TRUE, **dict(args.true))
+    cal = cfg["calibration"]
+    params = parameters_from_config(cal)
+    if set(true) != {p.key for p in params}:
+        sys.exit(f"calibration_recovery: --true must set exactly the moving parameters {[p.key for p in params]}")
+    for p in params:
+        if not p.low <= true[p.key] <= p.high:
+            sys.exit(f"calibration_recovery: the true {p.key} = {true[p.key]:g} is outside [{p.low:g}, {p.high:g}]")
+    numba.set_num_threads(1)
+    from tiresnow.rigs import make_plate_bed
+
+    t0 = time.perf_counter()
+    rig = calibration_rig_config(cfg)
+    design = target_from_config(cal)  # only its plates and loads: the sinkage comes from the DEM at TRUE
+    dw = cal["density_weight"]
+    shared = shares_bed(cfg)
+    with tempfile.TemporaryDirectory() as tmp:
+        trig = merge(rig, {"plate_test": {"seed": rig["plate_test"]["seed"] + args.target_seed}})
+        tbed = make_plate_bed(trig)
+        tcfg = with_values(trig, true)
+        tresp = evaluate_plates(tcfg, design, rebond(tbed, tcfg) if shared else make_plate_bed(tcfg), f"{tmp}/target",
+                                log=lambda s: None)
+        target = PlateTarget(design.radius_m, design.load_N, np.asarray(tresp["sinkage_m"]),
+                             float(tbed.bulk_density()), design.depth_m, "dem")
+        print(f"target: DEM at {true} on the bed of seed {trig['plate_test']['seed']} ({tbed.n_particles} grains): "
+              + ", ".join(f"r {r:g} F {f:g}: {1e3 * z:.2f} mm" for r, f, z in zip(target.radius_m, target.load_N, target.sinkage_m))
+              + f"; all at rest {all(tresp['equilibrium'])}", flush=True)
+        bed = make_plate_bed(rig) if shared else None
+        k = [0]
+
+        def evaluate(values):
+            k[0] += 1
+            return run_evaluation(rig, target, values, f"{tmp}/eval{k[0]}", dw, shared_bed=bed, log=lambda s: None)
+
+        s = cal["search"]
+        state = new_state(params, evaluations=s["evaluations"], batch=s["batch"], initial=s["initial"], seed=s["seed"],
+                          polish=s["polish"])
+        state = run_search(state, evaluate, log=lambda line: print(line, flush=True))
+        ref = evaluate(true)  # the truth on the calibration bed
+    b = best(state)
+    zb, zt, zr = np.asarray(b["sinkage_m"]), target.sinkage_m, np.asarray(ref["sinkage_m"])
+    print(f"best: evaluation {b['k']} of {len(state['evaluations'])}, misfit {b['misfit']:.4f}")
+    print(f"response, best against the target (other bed): largest error {100 * np.max(np.abs(zb / zt - 1)):.1f} %, "
+          f"rms {100 * math.sqrt(np.mean((zb / zt - 1) ** 2)):.1f} %")
+    print(f"response, best against the truth on the calibration bed: largest error "
+          f"{100 * np.max(np.abs(zb / zr - 1)):.1f} %, rms {100 * math.sqrt(np.mean((zb / zr - 1) ** 2)):.1f} % "
+          f"(the truth's own misfit to the target {ref['misfit']:.4f}: the bed-to-bed floor)")
+    try:
+        fit = local_fit(state, cfg["analysis"]["confidence"])
+        for p in params:
+            q = fit["parameters"][p.key]
+            lo, hi = q["interval"]
+            print(f"{p.key}: true {true[p.key]:.4g}, best {q['best']:.4g}, {100 * fit['confidence']:.0f} % interval "
+                  f"{lo:.4g}-{hi:.4g} (holds the truth: {lo <= true[p.key] <= hi}), sensitivity {q['sensitivity_rms']:.3f}")
+    except ValueError as err:
+        print(f"no interval: {err}")
+    print(f"evaluations {len(state['evaluations'])} + the reference, {state['evaluations'][0].get('n_particles')} grains; "
+          f"wall time {time.perf_counter() - t0:.0f} s")
+    print(yaml.safe_dump({"history": [{"k": e["k"], "misfit": round(e["misfit"], 4),
+                                       **{kk.rsplit('.', 1)[-1]: float(f"{v:.4g}") for kk, v in e["values"].items()}}
+                                      for e in state["evaluations"]]}, sort_keys=False, width=200))
+
+
+if __name__ == "__main__":
+    main()
