@@ -87,7 +87,7 @@ def ask(state, n: int | None = None, polish_step: bool | None = None) -> list[di
     evaluation of the budget is the polish step: the linearised least-squares optimum of the
     evaluations near the best (:func:`~tiresnow.calibration.interval.local_fit`; the best evaluated
     point is biased by its own noise, the plane through its neighbours averages it), inside the
-    bounds. ``polish_step`` True / False asks for it / for GP points whatever the budget says (the
+    bounds; a parameter whose interval spans its bounds (not identified) stays at the best's value. ``polish_step`` True / False asks for it / for GP points whatever the budget says (the
     workflow's rounds know which they are)."""
     done = len(state["evaluations"])
     polish = bool(state.get("polish"))
@@ -122,7 +122,12 @@ def _polish_point(state):
         return None  # too few evaluations or not identified: the GP proposes instead
     out = {}
     for p in _params(state):
-        out[p.key] = float(min(max(fit["parameters"][p.key]["linearised_optimum"], p.low), p.high))
+        q = fit["parameters"][p.key]
+        lo, hi = q["interval"]
+        if lo < p.low and hi > p.high:  # not identified by the targets: the plane's step is noise, keep the best
+            out[p.key] = float(q["best"])
+        else:
+            out[p.key] = float(min(max(q["linearised_optimum"], p.low), p.high))
     return out
 
 
