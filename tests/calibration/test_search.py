@@ -65,7 +65,8 @@ def test_misfit_is_the_rms_log_error():
     assert misfit(tgt.sinkage_m, tgt, 363.0, 0.0) == 0.0
 
 
-def test_synthetic_snow_is_recovered():
+@pytest.fixture(scope="module")
+def recovered():
     tgt = target(noise_seed=7)
     state = new_state(PARAMS, evaluations=15, batch=2, initial=6, seed=3)
     lines, rounds = [], []
@@ -76,6 +77,11 @@ def test_synthetic_snow_is_recovered():
         return ev(values)
 
     state = run_search(state, evaluate, log=lines.append)
+    return tgt, state, lines, rounds
+
+
+def test_synthetic_snow_is_recovered(recovered):
+    tgt, state, lines, rounds = recovered
     assert len(state["evaluations"]) == 15 and len(lines) == 15
     # the rounds the workflow's jobs are laid out in: 7 batches of 2, then the polish step
     assert round_sizes(15, 2, True) == [2] * 7 + [1]
@@ -117,3 +123,25 @@ def test_too_few_evaluations_for_an_interval_is_refused():
     state = tell(state, [evaluator(tgt)(v) for v in ask(state)])
     with pytest.raises(ValueError, match="at least 4 evaluations"):
         local_fit(state)
+
+
+def test_the_preset_is_a_valid_overlay_with_the_best_snow(recovered, tmp_path):
+    from tiresnow.calibration.report import fit_summary, preset_text, report_text
+    from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+
+    tgt, state, _, _ = recovered
+    base = load_config()
+    summary = fit_summary(state, tgt)
+    preset = tmp_path / "calibrated_x.yaml"
+    preset.write_text(preset_text(base, summary, "calibrated_x", base["calibration"]))
+    cfg = load_config(DEFAULT_CONFIG_PATH, preset)
+    assert cfg["run"] == "calibrated_x"
+    for key, value in best(state)["values"].items():
+        section, *rest = key.split(".")
+        node = cfg[section]
+        for part in rest[:-1]:
+            node = node[part]
+        assert node[rest[-1]] == pytest.approx(value)
+    text = report_text(summary)
+    assert f"Evaluations used: 15 of 15; best: evaluation {best(state)['k']}" in text
+    assert text.count("\n| 0.1 |") == 3 and text.count("\n| 0.15 |") == 3  # a row per target point

@@ -39,12 +39,13 @@ def fit_summary(state, target, confidence=0.95) -> dict:
     }
 
 
-def preset_text(rig_cfg, summary, name, calibration) -> str:
+def preset_text(rig_cfg, summary, name, calibration, report_path=None) -> str:
     snow = with_values({"snow": copy.deepcopy(rig_cfg["snow"])}, summary["best"]["values"])["snow"]
     t = summary["target"]
+    report = report_path or f"results/<run>/snow_calibration/{calibration['name']}/fit_report.md"
     lines = [
         f"# Calibrated snow {name!r}: written by `snakemake --cores 2 calibrate_snow` (calibration.name:",
-        f"# {calibration['name']}); fit report: results/<run>/snow_calibration/{calibration['name']}/fit_report.md.",
+        f"# {calibration['name']}); fit report: {report}.",
         f"#   snakemake --cores 2 --configfile config/snow/{name}.yaml   # the study on this snow -> results/{name}/",
         f"# Target: {t['source']} ({len(t['sinkage_m'])} plate points, radii {sorted(set(t['radius_m']))} m, "
         f"{t['depth_m']:g} m deep, bulk density {t['bulk_density_kg_m3']:g} kg/m^3).",

@@ -22,7 +22,7 @@ def main(snakemake):
         with atomic_path(snakemake.output.figure) as tmp:
             fig.savefig(tmp, dpi=p.dpi)
         plt.close(fig)
-        write_text(snakemake.output.preset, preset_text(p.cfg, summary, p.preset_name, p.calibration))
+        write_text(snakemake.output.preset, preset_text(p.cfg, summary, p.preset_name, p.calibration, snakemake.output.report))
         log.info("calibrated snow %s: best of %d evaluations, misfit %.4f, largest sinkage error %.1f %%",
                  snakemake.output.preset, summary["evaluations_used"], summary["misfit"], 100 * summary["max_rel_error"])
 
