@@ -108,7 +108,7 @@ def main(argv=None):
     b = best(state)
     zb, zt, zr = np.asarray(b["sinkage_m"]), target.sinkage_m, np.asarray(ref["sinkage_m"])
     print(f"best: evaluation {b['k']} of {len(state['evaluations'])}, misfit {b['misfit']:.4f}")
-    print(f"response, best against the target (other bed): largest error {100 * np.max(np.abs(zb / zt - 1)):.1f} %, "
+    print(f"response, best against the target (bed seed {trig['plate_test']['seed']}): largest error {100 * np.max(np.abs(zb / zt - 1)):.1f} %, "
           f"rms {100 * math.sqrt(np.mean((zb / zt - 1) ** 2)):.1f} %")
     print(f"response, best against the truth on the calibration bed: largest error "
           f"{100 * np.max(np.abs(zb / zr - 1)):.1f} %, rms {100 * math.sqrt(np.mean((zb / zr - 1) ** 2)):.1f} % "

@@ -13,7 +13,7 @@ import pytest
 HERE = Path(__file__).resolve().parent
 BY_DIRECTORY = {"analysis": "unit", "dem": "validation", "terramechanics": "validation", "rigs": "validation",
                 "workflow": "workflow"}
-BY_FILE = {"rigs/test_measure.py": "unit", "test_cli.py": "workflow"}
+BY_FILE = {"rigs/test_measure.py": "unit", "test_cli.py": "workflow", "calibration/test_calibration_config.py": "workflow"}
 
 
 def marker_for(path: Path) -> str:

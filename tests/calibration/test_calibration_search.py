@@ -23,7 +23,6 @@ from tiresnow.calibration import (  # noqa: E402
 from tiresnow.calibration.evaluate import evaluation  # noqa: E402
 from tiresnow.calibration.targets import PlateTarget  # noqa: E402
 
-pytestmark = pytest.mark.unit
 
 TRUE = {"snow.bonds.young_modulus_Pa": 1.2e6, "snow.pressure_sintering.pressure_Pa": 7.5e5}
 PARAMS = [Parameter("snow.bonds.young_modulus_Pa", 3e5, 5e6), Parameter("snow.pressure_sintering.pressure_Pa", 2.5e5, 3e6)]

@@ -16,7 +16,6 @@ from tiresnow.calibration import bekker_sinkage, target_from_config
 from tiresnow.calibration.evaluate import calibration_rig_config, shares_bed
 from tiresnow.config import DEFAULT_CONFIG_PATH, ROOT, ConfigError, check_fidelity, load_config
 
-pytestmark = pytest.mark.workflow
 
 POINTS = [{"radius_m": 0.1, "load_N": 1000, "sinkage_m": 0.004}, {"radius_m": 0.1, "pressure_Pa": 95492.97, "sinkage_m": 0.012},
           {"radius_m": 0.15, "load_N": 1000, "sinkage_m": 0.002}, {"radius_m": 0.15, "load_N": 3000, "sinkage_m": 0.006}]
@@ -63,6 +62,13 @@ def test_bad_calibration_is_one_line_naming_the_key(override, path):
 def test_snow_presets_are_valid_overlays(preset):
     cfg = load_config(DEFAULT_CONFIG_PATH, ROOT / "config" / "snow" / preset)
     assert cfg["run"] != "default"
+
+
+@pytest.mark.parametrize("target", sorted(p.name for p in (ROOT / "config" / "calibration").glob("*.yaml")))
+def test_calibration_targets_are_valid_overlays(target):
+    cfg = load_config(DEFAULT_CONFIG_PATH, ROOT / "config" / "calibration" / target)
+    check_fidelity(cfg)
+    assert cfg["calibration"]["name"] != "paper_protocol"
 
 
 def test_the_default_snow_preset_is_the_default_snow():
