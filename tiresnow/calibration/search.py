@@ -61,9 +61,12 @@ def _params(state):
 
 
 def _optimizer(state):
-    from skopt import Optimizer
-    from skopt.space import Real
-    from skopt.utils import cook_estimator
+    try:
+        from skopt import Optimizer
+        from skopt.space import Real
+        from skopt.utils import cook_estimator
+    except ImportError:
+        raise RuntimeError("the calibration's optimiser needs scikit-optimize: python -m pip install -e \".[calibrate]\"") from None
 
     space = [Real(p.low, p.high, prior="log-uniform" if p.log else "uniform", name=p.key) for p in _params(state)]
     # skopt's own GP (Matern 5/2 + white noise, normalised y), one hyper-parameter start per fit; the
