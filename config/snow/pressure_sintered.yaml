@@ -2,9 +2,10 @@
 # can name it whatever the defaults become): bonds glued when the bed is made (1.2 MPa), and pressed
 # grains sinter into necks during a run (at a Hertz mean contact pressure of 0.75 MPa; 4 MPa necks).
 #   snakemake --cores 2 --configfile config/snow/pressure_sintered.yaml   # -> results/pressure_sintered/
-# Measured (docs/calibration.md section 6): plates on the paper's protocol k_c 4.3e5 N/m^(n+1),
-# k_phi 6.2e6 N/m^(n+2), n 1.18; tire 3 / 5 kN at 5 % slip 19.3 / 25.2 mm, mu_eq 0.209 / 0.202,
-# lambda 0.89 / 0.78.
+# Measured on the frictional floor (docs/calibration.md section 6): plates on the paper's protocol
+# k_c 4.3e5 N/m^(n+1), k_phi 6.2e6 N/m^(n+2), n 1.18; tire 3 / 5 kN at 5 % slip 19.3 / 25.2 mm,
+# mu_eq 0.209 / 0.202, lambda 0.89 / 0.78. On the frozen base it carries now (the default's, section 7;
+# repeat-0 bed): sinkage 17.4 / 22.7 mm, net traction coefficient 0.199 / 0.165.
 run: pressure_sintered
 snow:
   particle_radius_m: 0.007
@@ -36,6 +37,9 @@ snow:
     young_modulus_Pa: 4000000.0
     radius_ratio: 0.8
     interval_s: 0.002
+  base:
+    kind: frozen
+    strength_Pa: 500000.0
 contact:
   snow_rubber:
     friction: 0.45
