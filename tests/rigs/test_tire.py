@@ -73,11 +73,32 @@ def test_lambda_is_read_on_steady_snow_behind_the_drop(run, cfg):
     assert 0.0 <= s["rebound_ratio"] <= 1.0
 
 
-def test_the_track_under_the_tire_is_compacted_and_holds_its_mass(run, bed):
-    """Before the pass the track's column has the packed bed's bulk density (an independent
-    measure); after it, the rut's column is denser and holds no more mass than it had."""
+def _solid_fraction(positions, radii, lo, hi, n=40000, seed=1):
+    """Volume fraction of the box lo..hi inside any sphere, by Monte Carlo points: a measure of the
+    bulk density that clips grains at the box's faces instead of counting whole grains by centre."""
+    from scipy.spatial import cKDTree
+
+    pts = np.random.default_rng(seed).uniform(lo, hi, size=(n, 3))
+    d, i = cKDTree(positions).query(pts, k=6)
+    return float(np.mean(np.any(d < radii[i], axis=1)))
+
+
+def test_the_track_under_the_tire_is_compacted_and_holds_its_mass(run, bed, cfg):
+    """Before the pass the track's column (counted by grain centres) has the density that clipping
+    the grains to the column gives (an independent estimator, Monte Carlo over the same column of
+    the packed bed); after the pass the rut's column is denser and holds no more mass than it had.
+    Counting whole grains scatters on a short column: on this bed's half track, ±12 % over windows
+    0.04 m long, ±3 % over 0.2 m (measured), so the tolerance is that of this rig's short window."""
+    from tiresnow.rigs.measure import rut_at_stations
+
     s, _ = run
-    assert s["track_density_before_kg_m3"] == pytest.approx(bed.bulk_density(), rel=0.1)
+    lo, hi = s["rut_stations_m"]
+    r, b = tire_geometry(cfg)
+    track = 0.5 * b - cfg["tire_test"]["shoulder_radius_m"]
+    grain = cfg["snow"]["particle_radius_m"]
+    top, _ = rut_at_stations(bed.positions, bed.radii, lo, hi, track, 4 * grain)  # half bed: the track is y in (0, track)
+    phi = _solid_fraction(bed.positions, bed.radii, (lo, 0.0, 0.0), (hi, track, top))
+    assert s["track_density_before_kg_m3"] == pytest.approx(phi * cfg["snow"]["density_kg_m3"], rel=0.15), (lo, hi)
     assert s["track_density_after_kg_m3"] > s["track_density_before_kg_m3"]
     assert 0.7 < s["track_column_mass_retained"] <= 1.02
 

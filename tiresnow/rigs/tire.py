@@ -47,7 +47,9 @@ Densification (:func:`~tiresnow.rigs.measure.track_density`): ``track_density_be
 ``track_density_after_kg_m3`` are the bulk density of the snow under the flat tread at the λ
 stations, floor to snow surface (the median column top), on the bed as packed and at the end of the
 run; ``track_column_mass_retained`` is the ratio of the two columns' masses (below 1: the tire
-pushed snow out of its track rather than compacting it).
+pushed snow out of its track rather than compacting it). Whole grains are counted by their
+centres, which scatters on a short window: ±12 % over 0.04 m of half track, ±3 % over 0.2 m
+(measured on a 7 mm-grain bed), so compare densities over windows of 0.1 m or more.
 
 The bed's base (``snow.base``, :mod:`~tiresnow.rigs.base`) and whether the bed slid on it: the
 summary's ``bottom_slip_behind_m`` / ``bottom_slip_ahead_m`` are the mean x-displacement over the drive
