@@ -129,6 +129,19 @@ def test_shared_beds_widen_the_intervals_and_the_sandwich_matches_statsmodels():
         clustered.predict(4000.0, 0.1)["mean_ci_upper"].iloc[0])
 
 
+def test_a_single_repeat_falls_back_to_the_plain_covariance():
+    """One repeat (one bed, e.g. a study run with tire_test.repeats: 1) gives no cluster to be
+    robust over: the power law keeps its NLS covariance and intervals, identical to a fit without
+    groups, instead of failing."""
+    f, s = _grid()
+    rng = np.random.default_rng(4)
+    h = _truth(f, s) + 2e-4 * rng.standard_normal(f.size)
+    one = fit_power_law(f, s, h, groups=np.zeros(f.size, int))
+    plain = fit_power_law(f, s, h)
+    assert one.covariance_type == "nonrobust" and one.dof == f.size - 3
+    assert np.array_equal(one.covariance, plain.covariance) and one.ci == plain.ci
+
+
 def test_quadratic_surface_bad_input():
     t, _, _ = _quadratic_table()
     with pytest.raises(ValueError, match="sinkage_m"):

@@ -145,9 +145,9 @@ def fit_power_law(load, slip, sinkage, *, confidence: float = 0.95, groups=None)
     dof = h.size - 3
     cov_type = "nonrobust"
     if groups is not None:
-        cov, dof_c = cluster_sandwich(_power_grad(f, s, *p), resid, groups)
-        if cov is not None:
-            cov, dof, cov_type = cov, dof_c, "cluster (repeat)"
+        cov_c, dof_c = cluster_sandwich(_power_grad(f, s, *p), resid, groups)
+        if cov_c is not None:  # >= 2 repeats; with one, the plain NLS covariance stands
+            cov, dof, cov_type = cov_c, dof_c, "cluster (repeat)"
     se = np.sqrt(np.diag(cov))
     lo, hi, pv = t_intervals(p, se, dof, confidence)
     r2, adj = r_squared(h, resid, 3)
