@@ -64,12 +64,16 @@ def check(path, meta=None):
     """Raise :class:`CheckpointError` (one line) unless ``path`` is a checkpoint of this format
     version written with this ``meta``; a cheap test before anything is built or written."""
     path = Path(path)
+    with _open(path) as z:
+        _check_header(path, z, meta)
+
+
+def _open(path):
+    """The opened .npz of a checkpoint, or :class:`CheckpointError` (one line) if it cannot be read."""
     try:
-        z = np.load(path, allow_pickle=False)
+        return np.load(path, allow_pickle=False)
     except (OSError, ValueError) as err:
         raise CheckpointError(f"checkpoint {path}: not a readable .npz ({err})") from None
-    with z:
-        _check_header(path, z, meta)
 
 
 def _check_header(path, z, meta):
@@ -88,11 +92,7 @@ def restore(path, sim, meta=None):
     """Load the state in ``path`` into ``sim`` (set up as when it was saved); returns the ``extra``
     arrays as a dict. Raises :class:`CheckpointError` (one line) on any mismatch, before changing ``sim``."""
     path = Path(path)
-    try:
-        z = np.load(path, allow_pickle=False)
-    except (OSError, ValueError) as err:
-        raise CheckpointError(f"checkpoint {path}: not a readable .npz ({err})") from None
-    with z:
+    with _open(path) as z:
         _check_header(path, z, meta)
         counts = [sim.n_particles, len(sim._p_mat), len(sim.bodies)]
         if z["counts"].tolist() != counts:
