@@ -144,3 +144,86 @@ def test_the_preset_is_a_valid_overlay_with_the_best_snow(recovered, tmp_path):
     text = report_text(summary)
     assert f"Evaluations used: 15 of 15; best: evaluation {best(state)['k']}" in text
     assert text.count("\n| 0.1 |") == 3 and text.count("\n| 0.15 |") == 3  # a row per target point
+
+
+# ---------------------------------------------------------------- candidates that cannot be tested
+
+SOFT_FAILS = 5e5  # the stand-in snow "does not pack" below this bond modulus (the truth is at 1.2e6)
+
+
+def failing_evaluator(tgt, seed=1):
+    from tiresnow.calibration.evaluate import failed_evaluation
+    from tiresnow.dem.packing import PackingError
+
+    ev = evaluator(tgt, seed)
+
+    def evaluate(values):
+        if values["snow.bonds.young_modulus_Pa"] < SOFT_FAILS:
+            return failed_evaluation(values, PackingError("pack_bed: the bed did not come to rest\n(detail)"))
+        return ev(values)
+
+    return evaluate
+
+
+def test_a_failed_candidate_is_told_as_the_worst_point_and_never_the_best():
+    from tiresnow.calibration.search import FAILED_MISFIT, told_misfits
+
+    tgt = target(noise_seed=7)
+    state = new_state(PARAMS, evaluations=15, batch=2, initial=6, seed=3)
+    lines = []
+    state = run_search(state, failing_evaluator(tgt), log=lines.append)
+    ev = state["evaluations"]
+    failed = [e for e in ev if e.get("failed")]
+    assert failed, "the Latin hypercube over [3e5, 5e6] must reach the failing region below 5e5"
+    assert all(e["failure"] == "PackingError: pack_bed: the bed did not come to rest" for e in failed)
+    ok = [e["misfit"] for e in ev if not e.get("failed")]
+    told = told_misfits(ev)
+    assert [t for t, e in zip(told, ev) if e.get("failed")] == [max(FAILED_MISFIT, max(ok))] * len(failed)
+    assert [t for t, e in zip(told, ev) if not e.get("failed")] == ok
+    b = best(state)
+    assert not b.get("failed") and b["misfit"] == min(ok)
+    # the failures cost evaluations, not the answer: the response still within 5 % of the truth's
+    assert np.max(np.abs(analytic_snow(b["values"]) / analytic_snow(TRUE) - 1)) < 0.05
+    k = failed[0]["k"]
+    assert lines[k - 1].startswith(f"evaluation {k} of 15: failed, PackingError: pack_bed: the bed did not come")
+    # the interval uses only the tested snows (a failed one has no residuals to fit)
+    fit = local_fit(state)
+    assert fit["best_k"] == b["k"]
+    assert fit == local_fit(dict(state, evaluations=[e for e in ev if not e.get("failed")]))
+
+
+def test_failed_records_are_checked_and_all_failed_is_one_line():
+    tgt = target()
+    state = new_state(PARAMS, evaluations=4, batch=2, initial=2, seed=0)
+    v = {p.key: p.low for p in PARAMS}
+    with pytest.raises(ValueError, match="gives no reason"):
+        tell(state, [{"values": v, "failed": True, "misfit": None}])
+    with pytest.raises(ValueError, match="non-finite misfit None"):
+        tell(state, [{"values": v, "misfit": None}])
+    state = tell(state, [failing_evaluator(tgt)(v)])
+    assert progress_line(state, state["evaluations"][0]).endswith("no evaluation has succeeded yet")
+    with pytest.raises(ValueError, match=r"^all 1 evaluations failed \(the first: PackingError: .*\); narrow"):
+        best(state)
+    with pytest.raises(ValueError, match=r"at least 4 evaluations, got 0 \(1 more failed\)"):
+        local_fit(state)
+
+
+def test_a_bed_that_does_not_pack_is_a_failed_evaluation_not_a_failed_job(monkeypatch, tmp_path):
+    """The real packing failure (a bed stopped before it came to rest) through run_evaluation."""
+    import tiresnow.rigs
+    from tiresnow.calibration.evaluate import calibration_rig_config, run_evaluation
+    from tiresnow.config import load_config
+    from tiresnow.dem import Material
+    from tiresnow.dem.packing import pack_bed
+
+    snow = Material(young_modulus=1e7, restitution=0.3, friction=0.5, rolling_friction=0.1)
+
+    def unpackable(cfg):
+        return pack_bed((0.08, 0.08), 0.04, 0.004, snow, seed=7, n_chunks=2, max_settle_time=0.02)
+
+    monkeypatch.setattr(tiresnow.rigs, "make_plate_bed", unpackable)
+    v = {p.key: p.low for p in PARAMS}
+    rec = run_evaluation(calibration_rig_config(load_config()), target(), v, tmp_path, 0.0, log=lambda *_: None)
+    assert rec["failed"] and rec["misfit"] is None and rec["values"] == v
+    assert rec["failure"].startswith("PackingError: pack_bed: the bed did not come to rest within max_settle_time=0.02 s")
+    assert rec["wall_time_s"] > 0

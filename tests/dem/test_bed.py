@@ -71,7 +71,9 @@ def test_disk_under_dead_load_comes_to_rest_with_contact_force_balancing_it(bed)
 
 
 def test_a_bed_still_moving_is_refused_rather_than_returned_as_settled():
-    with pytest.raises(ValueError, match="did not come to rest within max_settle_time=0.02 s"):
+    from tiresnow.dem.packing import PackingError
+
+    with pytest.raises(PackingError, match="did not come to rest within max_settle_time=0.02 s"):
         pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, seed=7, n_chunks=2, max_settle_time=0.02)
 
 

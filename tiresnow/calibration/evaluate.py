@@ -11,6 +11,11 @@ parameter only changes the bonds or the sintered necks (``REBOND_KEYS``, with
 ``snow.removed_fraction`` = 0) one bed packed with the base snow is re-bonded for each candidate
 (:func:`rebond`): the grains are where a fresh packing with the candidate would put them, the
 bond pairs are the same, only the bond model differs. Otherwise each evaluation packs its own bed.
+
+A candidate whose snow cannot be tested (its bed does not pack: :class:`~tiresnow.dem.packing.PackingError`;
+a run turns unphysical: :class:`~tiresnow.dem.HealthError`) is a failed evaluation, not a failed
+calibration: its record carries ``failed`` and the reason, and the search counts it as a bad point
+(:mod:`~tiresnow.calibration.search`). Any other error still stops the job.
 """
 
 from __future__ import annotations
@@ -22,11 +27,14 @@ from pathlib import Path
 
 import numpy as np
 
+from ..dem import HealthError
+from ..dem.packing import PackingError
 from .parameters import parameters_from_config, rebond_only, with_values
 from .search import misfit, residuals
 from .targets import PlateTarget, target_from_config
 
-__all__ = ["calibration_rig_config", "shares_bed", "rebond", "evaluate_plates", "evaluation"]
+__all__ = ["calibration_rig_config", "shares_bed", "rebond", "evaluate_plates", "evaluation", "failed_evaluation",
+           "CANDIDATE_FAILURES"]
 
 
 def calibration_rig_config(cfg) -> dict:
@@ -87,6 +95,17 @@ def evaluation(values, response, target, bulk_density_kg_m3, density_weight) -> 
             **response}
 
 
+def failed_evaluation(values, err) -> dict:
+    """The record of a candidate that could not be tested: no response, no misfit, the reason (its
+    first line)."""
+    reason = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+    return {"values": dict(values), "failed": True, "failure": f"{type(err).__name__}: {reason}",
+            "misfit": None, "residuals": None}
+
+
+CANDIDATE_FAILURES = (HealthError, PackingError)
+
+
 def candidate_config(rig_cfg, values) -> dict:
     return with_values(rig_cfg, values)
 
@@ -98,9 +117,14 @@ def run_evaluation(rig_cfg, target, values, out_dir, density_weight, shared_bed=
 
     t0 = time.perf_counter()
     cfg = candidate_config(rig_cfg, values)
-    bed = rebond(shared_bed, cfg) if shared_bed is not None else make_plate_bed(cfg)
-    response = evaluate_plates(cfg, target, bed, out_dir, log=log)
-    rec = evaluation(values, response, target, float(bed.bulk_density()), density_weight)
+    try:
+        bed = rebond(shared_bed, cfg) if shared_bed is not None else make_plate_bed(cfg)
+        response = evaluate_plates(cfg, target, bed, out_dir, log=log)
+    except CANDIDATE_FAILURES as err:
+        rec = failed_evaluation(values, err)
+        log(f"  candidate failed: {rec['failure']}")
+    else:
+        rec = evaluation(values, response, target, float(bed.bulk_density()), density_weight)
+        rec["n_particles"] = int(bed.n_particles)
     rec["wall_time_s"] = float(time.perf_counter() - t0)
-    rec["n_particles"] = int(bed.n_particles)
     return rec

@@ -25,16 +25,19 @@ import numpy as np
 from scipy import stats
 
 from .parameters import Parameter
+from .search import succeeded
 
 __all__ = ["local_fit"]
 
 
 def local_fit(state, confidence: float = 0.95, neighbours: int | None = None) -> dict:
     params = [Parameter(**p) for p in state["parameters"]]
-    ev = state["evaluations"]
+    ev = succeeded(state["evaluations"])  # a failed candidate has no residuals to fit
     p = len(params)
     if len(ev) < p + 2:
-        raise ValueError(f"the local fit needs at least {p + 2} evaluations, got {len(ev)}")
+        n_failed = len(state["evaluations"]) - len(ev)
+        raise ValueError(f"the local fit needs at least {p + 2} evaluations, got {len(ev)}"
+                         + (f" ({n_failed} more failed)" if n_failed else ""))
     unit = np.array([[q.to_unit(e["values"][q.key]) for q in params] for e in ev])
     u = np.array([[q.transform(e["values"][q.key]) for q in params] for e in ev])
     R = np.array([e["residuals"] for e in ev], float)

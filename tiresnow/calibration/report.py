@@ -32,10 +32,12 @@ def fit_summary(state, target, confidence=0.95) -> dict:
     z = np.asarray(b["sinkage_m"])
     return {
         "best": b, "evaluations_used": len(state["evaluations"]), "evaluations_planned": state["evaluations_planned"],
+        "evaluations_failed": sum(1 for e in state["evaluations"] if e.get("failed")),
         "misfit": b["misfit"], "max_rel_error": float(np.max(np.abs(z / target.sinkage_m - 1))),
         "all_at_rest": bool(all(b["equilibrium"])) if "equilibrium" in b else None,
         "target": target.to_dict(), "local_fit": fit, "parameters": state["parameters"],
-        "history": [{"k": e["k"], "values": e["values"], "misfit": e["misfit"]} for e in state["evaluations"]],
+        "history": [{"k": e["k"], "values": e["values"], "misfit": e["misfit"],
+                     **({"failure": e["failure"]} if e.get("failed") else {})} for e in state["evaluations"]],
     }
 
 
@@ -71,7 +73,9 @@ def report_text(summary) -> str:
         f"{t['bulk_density_kg_m3']:g} kg/m^3" + (f"; Bekker k_c = {t['bekker']['k_c']:.4g} N/m^(n+1), k_phi = "
                                                   f"{t['bekker']['k_phi']:.4g} N/m^(n+2), n = {t['bekker']['n']:.3g}"
                                                   if t.get("bekker") else ""),
-        f"Evaluations used: {summary['evaluations_used']} of {summary['evaluations_planned']}; best: evaluation "
+        f"Evaluations used: {summary['evaluations_used']} of {summary['evaluations_planned']}"
+        + (f" ({summary['evaluations_failed']} failed: their snow could not be tested, see the history)"
+           if summary.get("evaluations_failed") else "") + "; best: evaluation "
         f"{b['k']}, misfit {summary['misfit']:.4f} (rms of ln(z_DEM / z_measured)"
         + (", density term included" if len(b["residuals"]) > len(t["sinkage_m"]) else "") + "), largest sinkage "
         f"error {100 * summary['max_rel_error']:.1f} %, every plate at rest: {summary['all_at_rest']}",
@@ -105,6 +109,10 @@ def report_text(summary) -> str:
             "|---" * (3 + len(summary["parameters"])) + "|"]
     run_best = np.inf
     for h in summary["history"]:
+        if h.get("failure"):
+            out.append(f"| {h['k']} | failed: {h['failure']} | {run_best:.4f} | "
+                       + " | ".join(f"{h['values'][p['key']]:.4g}" for p in summary["parameters"]) + " |")
+            continue
         run_best = min(run_best, h["misfit"])
         out.append(f"| {h['k']} | {h['misfit']:.4f} | {run_best:.4f} | "
                    + " | ".join(f"{h['values'][p['key']]:.4g}" for p in summary["parameters"]) + " |")
@@ -133,10 +141,14 @@ def plot_fit(summary, path=None, dpi=150):
     ax.set_ylabel("plate pressure [kPa]")
     ax.set_title(f"best evaluation {b['k']}: misfit {summary['misfit']:.3f}")
     ax.legend(fontsize=7)
-    k = [h["k"] for h in summary["history"]]
-    f = [h["misfit"] for h in summary["history"]]
+    ok = [h for h in summary["history"] if not h.get("failure")]
+    k = [h["k"] for h in ok]
+    f = [h["misfit"] for h in ok]
     bx.plot(k, f, "o", color="0.5", label="evaluation")
     bx.plot(k, np.minimum.accumulate(f), "-", color="C3", label="best so far")
+    failed = [h["k"] for h in summary["history"] if h.get("failure")]
+    if failed:
+        bx.plot(failed, [max(f)] * len(failed), "x", color="C1", label="failed (not tested)")
     bx.set_yscale("log")
     bx.set_xlabel("evaluation k")
     bx.set_ylabel("misfit (rms log error)")

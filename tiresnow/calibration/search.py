@@ -11,6 +11,12 @@ search resumes from its saved state file, and nothing of the optimiser's interna
 Misfit of one evaluation (:func:`misfit`): the root mean square of the log errors
 ln(z_DEM / z_measured) over the target points, plus ``density_weight`` x ln(rho_DEM / rho_measured)
 as one more term (0: the density is reported, not fitted). A log error of 0.05 is a 5 % error.
+
+A failed evaluation (a candidate whose bed would not pack or whose run turned unphysical; its record
+has ``failed`` and no misfit) is kept in the state and told to the optimiser as a bad point: the
+worst misfit any evaluation reached, and at least :data:`FAILED_MISFIT` (:func:`told_misfits`), so
+the surrogate learns to avoid that region without a failure's made-up value shaping the rest of it.
+It is never the best.
 """
 
 from __future__ import annotations
@@ -22,9 +28,11 @@ import numpy as np
 
 from .parameters import Parameter
 
-__all__ = ["new_state", "round_sizes", "ask", "tell", "misfit", "residuals", "best", "progress_line", "SINKAGE_FLOOR_M"]
+__all__ = ["new_state", "round_sizes", "ask", "tell", "misfit", "residuals", "best", "progress_line", "told_misfits",
+           "succeeded", "SINKAGE_FLOOR_M", "FAILED_MISFIT"]
 
 SINKAGE_FLOOR_M = 1e-6  # a DEM plate that did not sink at all counts as 1 um (its log error stays finite)
+FAILED_MISFIT = 1.0  # least misfit told for a failed evaluation: a log error of 1, a factor e on every point
 
 
 def residuals(sinkage_m, target, bulk_density_kg_m3=None, density_weight=0.0) -> np.ndarray:
@@ -56,6 +64,19 @@ def round_sizes(evaluations: int, batch: int, polish: bool = True) -> list[int]:
     return sizes + ([1] if polish else [])
 
 
+def succeeded(evaluations) -> list[dict]:
+    """The evaluations that measured a response (not ``failed``)."""
+    return [e for e in evaluations if not e.get("failed")]
+
+
+def told_misfits(evaluations) -> list[float]:
+    """The misfit the optimiser is told for each evaluation: its own, or for a failed one the worst
+    any evaluation reached (at least :data:`FAILED_MISFIT`)."""
+    ok = [e["misfit"] for e in succeeded(evaluations)]
+    bad = max([FAILED_MISFIT] + ok)
+    return [bad if e.get("failed") else e["misfit"] for e in evaluations]
+
+
 def _params(state):
     return [Parameter(**p) for p in state["parameters"]]
 
@@ -80,7 +101,7 @@ def _optimizer(state):
     if done:
         with warnings.catch_warnings():  # the GP's kernel bounds warn on tiny or repeated data
             warnings.simplefilter("ignore")
-            opt.tell([[e["values"][p.key] for p in _params(state)] for e in done], [e["misfit"] for e in done])
+            opt.tell([[e["values"][p.key] for p in _params(state)] for e in done], told_misfits(done))
     return opt
 
 
@@ -136,10 +157,14 @@ def _polish_point(state):
 
 def tell(state, evaluations: list[dict]) -> dict:
     """A new state with ``evaluations`` appended; each a dict with ``values`` ({key: value}),
-    ``misfit`` and whatever else it measured (the response). Numbered k = 1, 2, ... in order."""
+    ``misfit`` and whatever else it measured (the response), or ``failed`` and ``failure`` (the
+    reason) for a candidate that could not be tested. Numbered k = 1, 2, ... in order."""
     out = dict(state, evaluations=list(state["evaluations"]))
     for e in evaluations:
-        if not math.isfinite(e["misfit"]):
+        if e.get("failed"):
+            if not e.get("failure"):
+                raise ValueError(f"failed evaluation {e.get('values')} gives no reason ('failure')")
+        elif e.get("misfit") is None or not math.isfinite(e["misfit"]):
             raise ValueError(f"evaluation {e.get('values')} has a non-finite misfit {e['misfit']!r}")
         out["evaluations"].append(dict(e, k=len(out["evaluations"]) + 1))
     return out
@@ -147,16 +172,24 @@ def tell(state, evaluations: list[dict]) -> dict:
 
 def best(state) -> dict:
     """The evaluation of least misfit (the search's answer; it was measured, not predicted)."""
-    if not state["evaluations"]:
-        raise ValueError("no evaluation yet")
-    return min(state["evaluations"], key=lambda e: e["misfit"])
+    ok = succeeded(state["evaluations"])
+    if not ok:
+        n = len(state["evaluations"])
+        raise ValueError("no evaluation yet" if not n else
+                         f"all {n} evaluations failed (the first: {state['evaluations'][0]['failure']}); "
+                         "narrow calibration.parameters to snows that pack and run")
+    return min(ok, key=lambda e: e["misfit"])
 
 
 def progress_line(state, e) -> str:
     """One log line for evaluation ``e`` of ``state``: k of N, its misfit, the best so far."""
-    upto = [x for x in state["evaluations"] if x["k"] <= e["k"]]
-    b = min(upto, key=lambda x: x["misfit"])
+    upto = succeeded(x for x in state["evaluations"] if x["k"] <= e["k"])
     vals = "  ".join(f"{k.rsplit('.', 1)[-1] if k.count('.') < 2 else k.split('.', 1)[1]}={v:.4g}"
                      for k, v in e["values"].items())
-    return (f"evaluation {e['k']} of {state['evaluations_planned']}: misfit {e['misfit']:.4f} ({vals})  "
-            f"best so far {b['misfit']:.4f} (evaluation {b['k']})")
+    own = f"failed, {e['failure']}" if e.get("failed") else f"misfit {e['misfit']:.4f}"
+    if upto:
+        b = min(upto, key=lambda x: x["misfit"])
+        so_far = f"best so far {b['misfit']:.4f} (evaluation {b['k']})"
+    else:
+        so_far = "no evaluation has succeeded yet"
+    return f"evaluation {e['k']} of {state['evaluations_planned']}: {own} ({vals})  {so_far}"

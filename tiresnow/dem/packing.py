@@ -32,7 +32,12 @@ from .materials import Material
 from .quantities import kinetic_energy
 from .simulation import Simulation
 
-__all__ = ["Bed", "pack_bed", "load_bed", "box_walls"]
+__all__ = ["Bed", "PackingError", "pack_bed", "load_bed", "box_walls"]
+
+
+class PackingError(ValueError):
+    """The snow itself would not pack: the bed did not come to rest, or settled lower than asked.
+    A property of the material (a calibration candidate can fail this way), not of the call."""
 
 
 @dataclass
@@ -161,7 +166,7 @@ def _settle(sim, settle_speed, max_time, chunk=0.01, progress=None):
 def _check_rest(vrms, settle_speed, max_settle_time, material):
     """Never hand on a bed that is still moving as if it were settled."""
     if not vrms < settle_speed:
-        raise ValueError(f"pack_bed: the bed did not come to rest within max_settle_time={max_settle_time} s "
+        raise PackingError(f"pack_bed: the bed did not come to rest within max_settle_time={max_settle_time} s "
                          f"(rms speed {vrms:.2g} m/s, settle_speed={settle_speed} m/s); a strong cohesion "
                          f"(here {material.cohesion_energy_density:g} J/m^3) or a skeleton that is still "
                          f"collapsing can keep it moving")
@@ -231,7 +236,7 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
     t_settle, _ = _settle(sim, settle_speed, max_settle_time, progress=progress)
     keep = sim.positions[:, 2] + sim.radii <= height
     if keep.sum() == 0 or (sim.positions[:, 2] + sim.radii).max() < height:
-        raise ValueError(f"pack_bed: the settled bed is lower than height={height} m; raise fill_ratio")
+        raise PackingError(f"pack_bed: the settled bed is lower than height={height} m; raise fill_ratio")
     pos, radii = sim.positions[keep], sim.radii[keep]
     order = _cell_order(pos, 2 * rmax)
     sim = new_sim(pos[order], radii[order])

@@ -26,8 +26,12 @@ def main(snakemake):
         rec = run_evaluation(cfg, target_from_config(cal), values, out.parent / out.stem, cal["density_weight"],
                              shared_bed=bed, log=log.info)
         rec.update(round=int(snakemake.wildcards.cround), k_planned=ask["first_k"] + j)
-        log.info("evaluation %d: misfit %.4f, largest sinkage error %.1f %%, bulk density %.0f kg/m^3, %.0f s",
-                 rec["k_planned"], rec["misfit"], 100 * rec["max_rel_error"], rec["bulk_density_kg_m3"], rec["wall_time_s"])
+        if rec.get("failed"):  # a bad point for the search (tiresnow.calibration.search), not a failed job
+            log.info("evaluation %d failed: %s, %.0f s", rec["k_planned"], rec["failure"], rec["wall_time_s"])
+        else:
+            log.info("evaluation %d: misfit %.4f, largest sinkage error %.1f %%, bulk density %.0f kg/m^3, %.0f s",
+                     rec["k_planned"], rec["misfit"], 100 * rec["max_rel_error"], rec["bulk_density_kg_m3"],
+                     rec["wall_time_s"])
         write_json(out, rec)
 
 
