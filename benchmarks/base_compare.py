@@ -3,7 +3,9 @@
 Each bed is packed once (on the frictional floor, as every bed is) and run on each base in turn
 (:func:`tiresnow.rigs.base.with_base`), so the bases are compared on the same grains. One JSON line
 per run (the rig's whole summary plus ``cell``, ``base_kind``, ``bed``) is appended to ``--out``;
-``--table`` prints the side-by-side table of docs/calibration.md section 7 from such a file.
+``--table`` prints the side-by-side table of docs/calibration.md section 7 from such a file,
+``--beds`` the same over several beds: per cell and base the mean and range over the beds, and the
+paired change of each base against the frictional floor (bed by bed, the same grains).
 
     python benchmarks/base_compare.py --bases frictional frozen --repeat 0 \\
         --tire 3000:0.05 --tire 5000:0.05 --plate 0.1:5000 --out base_compare.jsonl
@@ -147,6 +149,53 @@ WIDE_PLATE = (("z [mm]", "sinkage_m"), ("at rest", "equilibrium"), ("F [N]", "co
               ("base bonds broken", "base_bonds_broken"), ("wall [s]", "wall_time_s"))
 
 
+BEDS_TIRE = ("sinkage_m", "mu_eq", "net_traction_coefficient", "motion_resistance_N", "torque_Nm", "rebound_ratio",
+             "sinkage_drift_m", "bottom_slip_behind_m", "bottom_slip_ahead_m", "far_speed_ahead_m_s",
+             "far_speed_behind_m_s", "overlap_ratio_p90", "bonds_sintered")
+
+
+def beds(path, reference="frictional"):
+    """Markdown, tire cells over several beds: per (cell, quantity) each base's mean over the beds
+    with its range, then each other base's change against ``reference`` taken bed by bed (mean and
+    range of the paired differences; relative for forces and lengths); the number of steady runs."""
+    import numpy as np
+
+    runs = defaultdict(dict)
+    for line in open(path):
+        r = json.loads(line)
+        if r["cell"].startswith("tire"):
+            runs[r["cell"]].setdefault(r["base_kind"], {})[r["bed"]] = r
+    kinds = [k for k in ORDER if any(k in v for v in runs.values())]
+    others = [k for k in kinds if k != reference]
+    print("| cell | quantity | " + " | ".join(f"{k}: mean (range)" for k in kinds)
+          + " | " + " | ".join(f"{k} − {reference}, paired: mean (range)" for k in others) + " |")
+    print("|---|---|" + "---|" * (len(kinds) + len(others)))
+    for cell in sorted(runs):
+        by = runs[cell]
+        print(f"| {cell} | steady runs / beds | "
+              + " | ".join(f"{sum(bool(r.get('steady')) for r in by[k].values())} / {len(by[k])}" if k in by else "–"
+                           for k in kinds) + " |" + " |" * len(others))
+        for key in BEDS_TIRE:
+            cols = []
+            for k in kinds:
+                v = np.array([float(r[key]) for r in by[k].values()]) if k in by else None
+                cols.append("–" if v is None else f"{_fmt(key, v.mean())} ({_fmt(key, v.min())}–{_fmt(key, v.max())})")
+            relative = key.endswith(("_N", "_Nm")) or key == "sinkage_m"
+            for k in others:
+                pair = sorted(set(by.get(k, {})) & set(by.get(reference, {})))
+                if not pair:
+                    cols.append("–")
+                    continue
+                x = np.array([float(by[k][b][key]) for b in pair])
+                x0 = np.array([float(by[reference][b][key]) for b in pair])
+                d = x / x0 - 1 if relative else x - x0
+                rng = (f"{100 * d.mean():+.1f} % ({100 * d.min():+.1f} … {100 * d.max():+.1f} %)" if relative else
+                       f"{_fmt(key, d.mean())} ({_fmt(key, d.min())} … {_fmt(key, d.max())})")
+                cols.append(rng + f", {len(pair)} bed{'s' if len(pair) > 1 else ''}")
+            unit = " [mm]" if key.endswith("_m") else " [mm/s]" if key.endswith("_m_s") else ""
+            print(f"| {cell} | {key}{unit} | " + " | ".join(cols) + " |")
+
+
 def cost(bed_path, overlay, bases, steps=1000, reps=3):
     """Seconds per ``steps`` tire steps (3 kN, 5 %) on the bed file ``bed_path`` for each base,
     interleaved in one process (the fair comparison on a shared machine); medians printed."""
@@ -204,11 +253,13 @@ def main(argv=None):
     ap.add_argument("--bed-dir", help="keep the packed beds here and reuse them (packed with the same config)")
     ap.add_argument("--table", metavar="JSONL", help="print the side-by-side table of this file and exit")
     ap.add_argument("--wide", metavar="JSONL", help="print one row per run of this file and exit")
+    ap.add_argument("--beds", metavar="JSONL", help="print the tire cells' means and ranges over the beds of this "
+                    "file, and each base's paired change against the frictional floor, and exit")
     ap.add_argument("--cost", metavar="BED_NPZ", help="time the tire rig's steps on this bed for each of --bases")
     ap.add_argument("--configfile", help="--cost: a config overlay the bed was packed with (e.g. config/test/smoke.yaml)")
     args = ap.parse_args(argv)
-    if args.table or args.wide:
-        table(args.table) if args.table else wide(args.wide)
+    if args.table or args.wide or args.beds:
+        table(args.table) if args.table else wide(args.wide) if args.wide else beds(args.beds)
         return
     if args.cost:
         cost(args.cost, args.configfile, args.bases)
