@@ -149,12 +149,12 @@ WIDE_PLATE = (("z [mm]", "sinkage_m"), ("at rest", "equilibrium"), ("F [N]", "co
               ("base bonds broken", "base_bonds_broken"), ("wall [s]", "wall_time_s"))
 
 
-BEDS_TIRE = ("sinkage_m", "mu_eq", "net_traction_coefficient", "motion_resistance_N", "torque_Nm", "rebound_ratio",
+BEDS_TIRE = ("sinkage_m", "mu_eq", "net_traction_coefficient", "motion_resistance_N", "rebound_ratio",
              "sinkage_drift_m", "bottom_slip_behind_m", "bottom_slip_ahead_m", "far_speed_ahead_m_s",
-             "far_speed_behind_m_s", "overlap_ratio_p90", "bonds_sintered")
+             "far_speed_behind_m_s")
 
 
-def beds(path, reference="frictional"):
+def beds(path, bases=KINDS, reference="frictional"):
     """Markdown, tire cells over several beds: per (cell, quantity) each base's mean over the beds
     with its range, then each other base's change against ``reference`` taken bed by bed (mean and
     range of the paired differences; relative for forces and lengths); the number of steady runs."""
@@ -165,7 +165,7 @@ def beds(path, reference="frictional"):
         r = json.loads(line)
         if r["cell"].startswith("tire"):
             runs[r["cell"]].setdefault(r["base_kind"], {})[r["bed"]] = r
-    kinds = [k for k in ORDER if any(k in v for v in runs.values())]
+    kinds = [k for k in ORDER if k in bases and any(k in v for v in runs.values())]
     others = [k for k in kinds if k != reference]
     print("| cell | quantity | " + " | ".join(f"{k}: mean (range)" for k in kinds)
           + " | " + " | ".join(f"{k} − {reference}, paired: mean (range)" for k in others) + " |")
@@ -254,12 +254,12 @@ def main(argv=None):
     ap.add_argument("--table", metavar="JSONL", help="print the side-by-side table of this file and exit")
     ap.add_argument("--wide", metavar="JSONL", help="print one row per run of this file and exit")
     ap.add_argument("--beds", metavar="JSONL", help="print the tire cells' means and ranges over the beds of this "
-                    "file, and each base's paired change against the frictional floor, and exit")
+                    "file (those of --bases), and each base's paired change against the frictional floor, and exit")
     ap.add_argument("--cost", metavar="BED_NPZ", help="time the tire rig's steps on this bed for each of --bases")
     ap.add_argument("--configfile", help="--cost: a config overlay the bed was packed with (e.g. config/test/smoke.yaml)")
     args = ap.parse_args(argv)
     if args.table or args.wide or args.beds:
-        table(args.table) if args.table else wide(args.wide) if args.wide else beds(args.beds)
+        table(args.table) if args.table else wide(args.wide) if args.wide else beds(args.beds, args.bases)
         return
     if args.cost:
         cost(args.cost, args.configfile, args.bases)
