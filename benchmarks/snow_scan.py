@@ -11,11 +11,15 @@ the loaded contacts are from Hertz (delta/R*, p90 and max under the load).
 
 ``--plate-bed L`` packs an L x L plate bed (default: the configured 1.0 x 1.0 m) to scan faster;
 say so when quoting its numbers. Values are parsed as YAML (``true``, ``[1, 2]``) or numbers (``1e5``).
+``--out FILE`` appends one JSON line per run: the rig's whole summary plus ``cell``, ``label``,
+``overrides`` (the ``--set`` keys), ``bed_grains``, ``bed_bonds`` and ``bed_pack_wall_s`` (the model
+for docs/data/compacting_scan.jsonl).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import tempfile
 import time
@@ -62,6 +66,7 @@ def main(argv=None):
     ap.add_argument("--plate-bed", type=float, metavar="L_M", help="square plate bed side [m] (scan only)")
     ap.add_argument("--repeat", type=int, default=0, help="tire bed of this repeat (seed tire_test.seed + repeat)")
     ap.add_argument("--label", default="", help="printed at the start of every line")
+    ap.add_argument("--out", metavar="FILE", help="append one JSON line per run (whole summary) to FILE")
     args = ap.parse_args(argv)
     overrides = {}
     for s in args.set:
@@ -77,30 +82,45 @@ def main(argv=None):
         sys.exit(f"snow_scan: --repeat must be in [0, {cfg['tire_test']['repeats'] - 1}], got {args.repeat}")
     numba.set_num_threads(1)
     tag = f"{args.label} " if args.label else ""
+
+    def record(summary, cell, bed, pack_s):
+        if args.out:
+            row = dict(summary, cell=cell, label=args.label, overrides=overrides, bed_grains=int(len(bed.radii)),
+                       bed_bonds=int(len(bed.bond_pairs)), bed_pack_wall_s=pack_s)
+            with open(args.out, "a") as fh:
+                fh.write(json.dumps(row, default=float) + "\n")
     if args.tire:
         t0 = time.perf_counter()
         bed = make_tire_bed(cfg, args.repeat)
-        print(f"{tag}tire bed: {len(bed.radii)} grains, {len(bed.bond_pairs)} bonds [{time.perf_counter() - t0:.0f} s]",
-              flush=True)
+        pack_s = time.perf_counter() - t0
+        print(f"{tag}tire bed: {len(bed.radii)} grains, {len(bed.bond_pairs)} bonds [{pack_s:.0f} s]", flush=True)
         for load, slip in args.tire:
             with tempfile.TemporaryDirectory() as d:
                 s = run_tire_test(cfg, bed, load, slip, args.repeat, d, progress=False)
+            record(s, f"tire {load:.0f} N s={slip:g}", bed, pack_s)
             print(f"{tag}tire Fz={load:.0f} N s={slip:.2f}: h0 {s['sinkage_m'] * 1e3:5.1f} mm  mu_eq {s['mu_eq']:.3f}  "
                   f"lambda {s['rebound_ratio']:.2f}  Rx {s['motion_resistance_N']:.0f} N  Fz_DEM "
-                  f"{s['vertical_force_N']:.0f} N  steady {s['steady']}  bonds broken {s['bonds_broken']}/"
+                  f"{s['vertical_force_N']:.0f} N  net {s['net_traction_coefficient']:.3f}  steady {s['steady']} "
+                  f"(drift {s['sinkage_drift_m'] * 1e3:+.1f} mm)  density {s['track_density_before_kg_m3']:.0f} -> "
+                  f"{s['track_density_after_kg_m3']:.0f} kg/m3 (mass {s['track_column_mass_retained']:.2f})  "
+                  f"base bonds broken {s['base_bonds_broken']}  bonds broken {s['bonds_broken']}/"
                   f"{s['bonds_total']} (sintered {s['bonds_sintered']})  delta/R* p90 {s['overlap_ratio_p90']:.3f} "
                   f"max {s['overlap_ratio_max']:.3f}  "
                   f"[{s['wall_time_s']:.0f} s]", flush=True)
     if args.plate:
         t0 = time.perf_counter()
         bed = make_plate_bed(cfg)
+        pack_s = time.perf_counter() - t0
         print(f"{tag}plate bed {bed.size[0]:g} x {bed.size[1]:g} x {bed.height:.3f} m: {len(bed.radii)} grains "
-              f"[{time.perf_counter() - t0:.0f} s]", flush=True)
+              f"[{pack_s:.0f} s]", flush=True)
         for radius, load in args.plate:
             with tempfile.TemporaryDirectory() as d:
                 s = run_plate_test(cfg, bed, radius, load, d, progress=False)
+            record(s, f"plate r={radius:g} m {load:.0f} N", bed, pack_s)
             print(f"{tag}plate r={radius:.2f} m F={load:.0f} N: z {s['sinkage_m'] * 1e3:5.1f} mm  at rest "
-                  f"{s['equilibrium']}  rate {s['sinking_rate_m_s'] * 1e3:.1f} mm/s  bonds broken {s['bonds_broken']}/"
+                  f"{s['equilibrium']}  rate {s['sinking_rate_m_s'] * 1e3:.1f} mm/s  density {s['density_before_kg_m3']:.0f} -> "
+                  f"{s['density_under_plate_kg_m3']:.0f} kg/m3 (mass {s['column_mass_retained']:.2f})  "
+                  f"base bonds broken {s['base_bonds_broken']}  bonds broken {s['bonds_broken']}/"
                   f"{s['bonds_total']} (sintered {s['bonds_sintered']})  delta/R* p90 {s['overlap_ratio_p90']:.3f} "
                   f"max {s['overlap_ratio_max']:.3f}  "
                   f"[{s['wall_time_s']:.0f} s]", flush=True)
