@@ -13,22 +13,29 @@ the loaded contacts are from Hertz (delta/R*, p90 and max under the load).
 say so when quoting its numbers. Values are parsed as YAML (``true``, ``[1, 2]``) or numbers (``1e5``).
 ``--out FILE`` appends one JSON line per run: the rig's whole summary plus ``cell``, ``label``,
 ``overrides`` (the ``--set`` keys), ``bed_grains``, ``bed_bonds`` and ``bed_pack_wall_s`` (the model
-for docs/data/compacting_scan.jsonl).
+for docs/data/compacting_scan.jsonl); ``--table FILE`` prints such a file as the markdown scan
+table of docs/calibration.md section 9 (one row per run) and exits. ``--bed-dir DIR`` keeps each packed
+bed in DIR under the hash of the config without ``snow.base`` (the base is added when a run is built,
+so probes that differ only in their base share one bed) and reuses it.
 """
 
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 import numba
 import yaml
 
-from tiresnow.config import ConfigError, check_fidelity, load_config, merge
+from tiresnow.config import ConfigError, check_fidelity, config_hash, load_config, merge
+from tiresnow.dem.packing import load_bed
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
+from tiresnow.rigs.base import with_base
 
 
 def parse_set(text):
@@ -58,6 +65,69 @@ def parse_pair(text):
         raise argparse.ArgumentTypeError(f"{text!r}: expected two numbers A:B") from None
 
 
+PAPER_SINKAGE_M = {3000: 0.0234, 5000: 0.0318}  # the paper's median steady sinkage at 5 % slip
+SCAN_KEYS = (("f", "snow.removed_fraction", 1.0, "{:g}"), ("E_b [MPa]", "snow.bonds.young_modulus_Pa", 1e-6, "{:g}"),
+             ("σ_b [MPa]", "snow.bonds.tensile_strength_Pa", 1e-6, "{:g}"),
+             ("p_s [MPa]", "snow.pressure_sintering.pressure_Pa", 1e-6, "{:g}"),
+             ("base [MPa]", "snow.base.strength_Pa", 1e-6, "{:g}"))
+
+
+def _get(tree, dotted):
+    for part in dotted.split("."):
+        if not isinstance(tree, dict) or part not in tree:
+            return None
+        tree = tree[part]
+    return tree
+
+
+def table(path):
+    """Markdown, one row per run of a ``--out`` file: the probe's keys, then every criterion."""
+    rows = [json.loads(line) for line in open(path)]
+    head = [c for c, *_ in SCAN_KEYS] + ["bed", "cell", "h0 [mm] (vs paper)", "steady (drift [mm])", "λ",
+                                         "δ/R* p90 / max", "net", "μ_eq", "Rx [N]", "bonds broken / sintered",
+                                         "base bonds broken", "ρ before → after [kg/m³] (mass)", "wall [s]"]
+    print("| probe | " + " | ".join(head) + " |")
+    print("|---|" + "---|" * len(head))
+    for r in rows:
+        keys = []
+        for _, key, scale, fmt in SCAN_KEYS:
+            v = _get(r["overrides"], key)
+            keys.append("–" if v is None else fmt.format(float(v) * scale))
+        cell = r["cell"]
+        if cell.startswith("tire"):
+            ref = PAPER_SINKAGE_M.get(int(round(r["load_N"]))) if abs(r["slip"] - 0.05) < 1e-9 else None
+            vs = f" ({100 * (r['sinkage_m'] / ref - 1):+.0f} %)" if ref else ""
+            vals = [f"{r['sinkage_m'] * 1e3:.1f}{vs}", f"{r['steady']} ({r['sinkage_drift_m'] * 1e3:.1f})",
+                    f"{r['rebound_ratio']:.2f}", f"{r['overlap_ratio_p90']:.3f} / {r['overlap_ratio_max']:.2f}",
+                    f"{r['net_traction_coefficient']:.3f}", f"{r['mu_eq']:.3f}", f"{r['motion_resistance_N']:.0f}",
+                    f"{r['bonds_broken']} / {r['bonds_sintered']}", f"{r['base_bonds_broken']}",
+                    f"{r['track_density_before_kg_m3']:.0f} → {r['track_density_after_kg_m3']:.0f} "
+                    f"({r['track_column_mass_retained']:.2f})"]
+        else:
+            vals = [f"{r['sinkage_m'] * 1e3:.1f}", f"at rest {r['equilibrium']}", "–",
+                    f"{r['overlap_ratio_p90']:.3f} / {r['overlap_ratio_max']:.2f}", "–", "–", "–",
+                    f"{r['bonds_broken']} / {r['bonds_sintered']}", f"{r['base_bonds_broken']}",
+                    f"{r['density_before_kg_m3']:.0f} → {r['density_under_plate_kg_m3']:.0f} "
+                    f"({r['column_mass_retained']:.2f})"]
+        print(f"| {r['label']} | " + " | ".join(keys) + f" | {r.get('repeat', 0)} | {cell} | " + " | ".join(vals)
+              + f" | {r['wall_time_s']:.0f} |")
+
+
+def cached_bed(bed_dir, cfg, name, make):
+    """``make()``, or the bed it made before for this config (``snow.base`` aside) from ``bed_dir``."""
+    if not bed_dir:
+        return make()
+    key = copy.deepcopy(dict(cfg))
+    key["snow"] = {k: v for k, v in key["snow"].items() if k != "base"}
+    path = Path(bed_dir) / f"{name}_{config_hash(key)[:16]}.npz"
+    if path.exists():
+        return with_base(load_bed(path), cfg)  # the same grains, recorded for this run's base
+    bed = make()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    bed.save(path)
+    return bed
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--set", type=parse_set, action="append", default=[], metavar="KEY=VALUE")
@@ -67,7 +137,11 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=0, help="tire bed of this repeat (seed tire_test.seed + repeat)")
     ap.add_argument("--label", default="", help="printed at the start of every line")
     ap.add_argument("--out", metavar="FILE", help="append one JSON line per run (whole summary) to FILE")
+    ap.add_argument("--bed-dir", metavar="DIR", help="keep and reuse packed beds here (keyed by the config less snow.base)")
+    ap.add_argument("--table", metavar="FILE", help="print the scan table of an --out FILE and exit")
     args = ap.parse_args(argv)
+    if args.table:
+        return table(args.table)
     overrides = {}
     for s in args.set:
         overrides = merge(overrides, s)
@@ -91,7 +165,7 @@ def main(argv=None):
                 fh.write(json.dumps(row, default=float) + "\n")
     if args.tire:
         t0 = time.perf_counter()
-        bed = make_tire_bed(cfg, args.repeat)
+        bed = cached_bed(args.bed_dir, cfg, f"tire{args.repeat}", lambda: make_tire_bed(cfg, args.repeat))
         pack_s = time.perf_counter() - t0
         print(f"{tag}tire bed: {len(bed.radii)} grains, {len(bed.bond_pairs)} bonds [{pack_s:.0f} s]", flush=True)
         for load, slip in args.tire:
@@ -109,7 +183,7 @@ def main(argv=None):
                   f"[{s['wall_time_s']:.0f} s]", flush=True)
     if args.plate:
         t0 = time.perf_counter()
-        bed = make_plate_bed(cfg)
+        bed = cached_bed(args.bed_dir, cfg, "plate0", lambda: make_plate_bed(cfg))
         pack_s = time.perf_counter() - t0
         print(f"{tag}plate bed {bed.size[0]:g} x {bed.size[1]:g} x {bed.height:.3f} m: {len(bed.radii)} grains "
               f"[{pack_s:.0f} s]", flush=True)
