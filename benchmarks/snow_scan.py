@@ -15,8 +15,9 @@ say so when quoting its numbers. Values are parsed as YAML (``true``, ``[1, 2]``
 ``overrides`` (the ``--set`` keys), ``bed_grains``, ``bed_bonds`` and ``bed_pack_wall_s`` (the model
 for docs/data/compacting_scan.jsonl); ``--table FILE`` prints such a file as the markdown scan
 table of docs/calibration.md section 9 (one row per run) and exits. ``--bed-dir DIR`` keeps each packed
-bed in DIR under the hash of the config without ``snow.base`` (the base is added when a run is built,
-so probes that differ only in their base share one bed) and reuses it.
+bed in DIR under the hash of the config without ``snow.base`` and ``snow.pressure_sintering`` (the base
+is added and sintering enabled when a run is built, not while packing, so probes that differ only in
+those share one bed) and reuses it.
 """
 
 from __future__ import annotations
@@ -114,11 +115,12 @@ def table(path):
 
 
 def cached_bed(bed_dir, cfg, name, make):
-    """``make()``, or the bed it made before for this config (``snow.base`` aside) from ``bed_dir``."""
+    """``make()``, or the bed it made before for this config (``snow.base``, ``snow.pressure_sintering``
+    aside: neither enters the packing) from ``bed_dir``."""
     if not bed_dir:
         return make()
     key = copy.deepcopy(dict(cfg))
-    key["snow"] = {k: v for k, v in key["snow"].items() if k != "base"}
+    key["snow"] = {k: v for k, v in key["snow"].items() if k not in ("base", "pressure_sintering")}
     path = Path(bed_dir) / f"{name}_{config_hash(key)[:16]}.npz"
     if path.exists():
         return with_base(load_bed(path), cfg)  # the same grains, recorded for this run's base
@@ -137,7 +139,7 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=0, help="tire bed of this repeat (seed tire_test.seed + repeat)")
     ap.add_argument("--label", default="", help="printed at the start of every line")
     ap.add_argument("--out", metavar="FILE", help="append one JSON line per run (whole summary) to FILE")
-    ap.add_argument("--bed-dir", metavar="DIR", help="keep and reuse packed beds here (keyed by the config less snow.base)")
+    ap.add_argument("--bed-dir", metavar="DIR", help="keep and reuse packed beds here (keyed by the config less snow.base, snow.pressure_sintering)")
     ap.add_argument("--table", metavar="FILE", help="print the scan table of an --out FILE and exit")
     args = ap.parse_args(argv)
     if args.table:
