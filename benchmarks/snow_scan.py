@@ -85,7 +85,7 @@ def table(path):
     """Markdown, one row per run of a ``--out`` file: the probe's keys, then every criterion."""
     rows = [json.loads(line) for line in open(path)]
     head = [c for c, *_ in SCAN_KEYS] + ["bed", "cell", "h0 [mm] (vs paper)", "steady (drift [mm])", "λ",
-                                         "δ/R* p90 / max", "net", "μ_eq", "Rx [N]", "bonds broken / sintered",
+                                         "δ/R* p90 / max", "net", "μ_eq", "Rx [N]", "Fz [N]", "bonds broken / sintered",
                                          "base bonds broken", "ρ before → after [kg/m³] (mass)", "wall [s]"]
     print("| probe | " + " | ".join(head) + " |")
     print("|---|" + "---|" * len(head))
@@ -101,13 +101,15 @@ def table(path):
             vals = [f"{r['sinkage_m'] * 1e3:.1f}{vs}", f"{r['steady']} ({r['sinkage_drift_m'] * 1e3:.1f})",
                     f"{r['rebound_ratio']:.2f}", f"{r['overlap_ratio_p90']:.3f} / {r['overlap_ratio_max']:.2f}",
                     f"{r['net_traction_coefficient']:.3f}", f"{r['mu_eq']:.3f}", f"{r['motion_resistance_N']:.0f}",
-                    f"{r['bonds_broken']} / {r['bonds_sintered']}", f"{r['base_bonds_broken']}",
+                    f"{r['vertical_force_N']:.0f}", f"{r['bonds_broken']} / {r['bonds_sintered']}",
+                    f"{r['base_bonds_broken']} / {r['base_bonds']}",
                     f"{r['track_density_before_kg_m3']:.0f} → {r['track_density_after_kg_m3']:.0f} "
                     f"({r['track_column_mass_retained']:.2f})"]
         else:
             vals = [f"{r['sinkage_m'] * 1e3:.1f}", f"at rest {r['equilibrium']}", "–",
                     f"{r['overlap_ratio_p90']:.3f} / {r['overlap_ratio_max']:.2f}", "–", "–", "–",
-                    f"{r['bonds_broken']} / {r['bonds_sintered']}", f"{r['base_bonds_broken']}",
+                    f"{r['contact_force_N']:.0f}", f"{r['bonds_broken']} / {r['bonds_sintered']}",
+                    f"{r['base_bonds_broken']} / {r['base_bonds']}",
                     f"{r['density_before_kg_m3']:.0f} → {r['density_under_plate_kg_m3']:.0f} "
                     f"({r['column_mass_retained']:.2f})"]
         print(f"| {r['label']} | " + " | ".join(keys) + f" | {r.get('repeat', 0)} | {cell} | " + " | ".join(vals)
