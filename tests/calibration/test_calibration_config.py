@@ -97,3 +97,32 @@ def test_calibrate_snow_is_rounds_of_jobs():
     # 15 evaluations: 7 rounds of 2 and the polish step, one bed re-bonded for all of them
     assert counts["calibration_evaluate"] == 15 and counts["calibration_ask"] == 8 == counts["calibration_tell"]
     assert counts["calibration_bed"] == 1 and counts["calibration_report"] == 1
+
+
+def test_the_compacting_preset_sinters_inside_hertz_on_a_frozen_base():
+    """config/snow/compacting.yaml (docs/calibration.md section 9) is a valid study on the paper's
+    grain modulus, not the default, and its grains sinter at overlaps where Hertz still holds: two
+    of its grains pressed to delta/R* = 0.01 reach the sintering pressure by the engine's own
+    search, at 0.8 of the threshold's overlap they do not."""
+    from tiresnow.dem.bonds import pressed_pairs
+    from tiresnow.dem.materials import contact_table
+    from tiresnow.rigs.snow import snow_material
+
+    cfg = load_config(DEFAULT_CONFIG_PATH, ROOT / "config" / "snow" / "compacting.yaml")
+    check_fidelity(cfg)
+    s = cfg["snow"]
+    assert s["young_modulus_Pa"] >= 5e7 and s["base"]["kind"] == "frozen" and s["removed_fraction"] > 0
+    assert s != load_config()["snow"]
+    e_eff = contact_table([snow_material(cfg)]).e_eff
+    r = s["particle_radius_m"]
+    p_s = s["pressure_sintering"]["pressure_Pa"]
+    threshold = (3 * math.pi * p_s / (4 * e_eff[0, 0])) ** 2  # delta/R* at which p_m = p_s
+    assert threshold < 0.01
+
+    def sinters(ratio):
+        pos = np.array([[0.0, 0, 0], [2 * r - ratio * r / 2, 0, 0]])  # R* = r / 2
+        none = np.zeros((0, 2), dtype=np.int64)
+        return len(pressed_pairs(pos, np.full(2, r), np.zeros(2, dtype=np.int64), e_eff, np.array([0, 1, 1]),
+                                 np.array([1]), p_s, none, np.zeros(0, np.uint8))) == 1
+
+    assert sinters(0.01) and not sinters(0.8 * threshold)

@@ -1,0 +1,46 @@
+# A compacting snow on the frozen base (docs/calibration.md section 9; a candidate, NOT the default):
+# the paper's 100 MPa grains, a porous bonded skeleton (a quarter of the settled grains removed
+# before bonding, bulk ~250 kg/m3) whose bonds break under the tire while pressed grains sinter into
+# stiff necks, so the sinkage is compaction (the track densifies) and the rut stays.
+#   snakemake --cores 2 --configfile config/snow/compacting.yaml   # -> results/compacting/
+# Measured on the repeat-0 tire bed, 5 % slip (section 9, probe H1; one bed, one run per cell):
+# sinkage 18.4 / 27.8 mm at 3 / 5 kN (paper 23.4 / 31.8), both steady, lambda 0.31 / 0.23,
+# delta/R* p90 0.094 / 0.117 (max 0.23 / 0.30), net traction coefficient 0.095 / 0.099.
+# Cost: the stiff grains need ~3.2x the steps of the default's.
+run: compacting
+snow:
+  particle_radius_m: 0.007
+  radius_spread: 0.1
+  density_kg_m3: 600.0
+  young_modulus_Pa: 1.0e+8        # the paper's grain modulus
+  poisson_ratio: 0.3
+  restitution: 0.3
+  friction: 0.5
+  rolling_friction: 0.1
+  rolling_model: epsd
+  rolling_damping: 0.3
+  cohesion_energy_density_J_m3: 20000.0
+  yield_pressure_Pa: 0.0
+  removed_fraction: 0.25          # a porous skeleton: packing ~0.42
+  sinter_strength_Pa: 0.0
+  bonds:
+    enabled: true
+    young_modulus_Pa: 9.0e+6
+    stiffness_ratio: 2.5
+    radius_ratio: 0.5
+    tensile_strength_Pa: 4.0e+5
+    shear_strength_Pa: 4.0e+5
+    compressive_strength_Pa: 0.0
+    damping: 0.2
+    gap_tolerance: 0.05
+  pressure_sintering:
+    pressure_Pa: 1.5e+6           # Hertz mean pressure; these grains reach it at delta/R* = 0.004
+    young_modulus_Pa: 4.0e+7
+    radius_ratio: 0.8
+    interval_s: 0.002
+  base:
+    kind: frozen
+    strength_Pa: 1.2e+6           # 3x the bed bonds: at 1x, 57-83 % of the base bonds broke under one pass
+contact:
+  snow_rubber:
+    friction: 0.45
