@@ -3,10 +3,12 @@
 # before bonding, bulk ~250 kg/m3) whose bonds break under the tire while pressed grains sinter into
 # stiff necks, so the sinkage is compaction (the track densifies) and the rut stays.
 #   snakemake --cores 2 --configfile config/snow/compacting.yaml   # -> results/compacting/
-# Measured on the repeat-0 tire bed, 5 % slip (section 9, probe H1; one bed, one run per cell):
-# sinkage 18.4 / 27.8 mm at 3 / 5 kN (paper 23.4 / 31.8), both steady, lambda 0.31 / 0.23,
-# delta/R* p90 0.094 / 0.117 (max 0.23 / 0.30), net traction coefficient 0.095 / 0.099.
-# Cost: the stiff grains need ~3.2x the steps of the default's.
+# Measured (section 9, probe H1; one run per cell): repeat-0 tire bed, 5 % slip: sinkage 18.4 / 27.8 mm
+# at 3 / 5 kN (paper 23.4 / 31.8), both steady, lambda 0.31 / 0.23, delta/R* p90 0.094 / 0.117 (max
+# 0.23 / 0.30), net traction coefficient 0.095 / 0.099, track 252 -> 277 / 254 -> 294 kg/m3. Missed:
+# delta/R* p90 <= 0.1 at 5 kN; on bed 1 16.2 / 26.2 mm, neither steady; at 15 % slip 19.9 / 30.1 mm
+# (net 0.152 / 0.123), neither steady. Plates not measured. Cost: 2.4x the default's particle-steps
+# per tire run (dt 3.2x smaller).
 run: compacting
 snow:
   particle_radius_m: 0.007
