@@ -6,7 +6,8 @@
 # Measured (section 9, probe H1; one run per cell): repeat-0 tire bed, 5 % slip: sinkage 18.4 / 27.8 mm
 # at 3 / 5 kN (paper 23.4 / 31.8), both steady, lambda 0.31 / 0.23, delta/R* p90 0.094 / 0.117 (max
 # 0.23 / 0.30), net traction coefficient 0.095 / 0.099, track 252 -> 277 / 254 -> 294 kg/m3. Missed:
-# delta/R* p90 <= 0.1 at 5 kN; on bed 1 16.2 / 26.2 mm, neither steady; at 15 % slip 19.9 / 30.1 mm
+# delta/R* p90 <= 0.1 at 5 kN; on bed 1 16.2 / 26.2 mm, neither steady (bed 2, 3 kN: 18.6 mm, steady;
+# the three beds' mean at 3 kN, 17.7 mm, is at the band's lower edge); at 15 % slip 19.9 / 30.1 mm
 # (net 0.152 / 0.123), neither steady. Plate r = 0.1 m, 5 kN on a 0.6 m scan bed: 29.0 mm, at
 # rest, delta/R* p90 0.106; the 1.0 m plate bed and the Bekker series not measured. Cost: 2.4x the default's particle-steps
 # per tire run (dt 3.2x smaller).
