@@ -8,6 +8,7 @@ means anything). The bed is packed once per cell kind and shared by both runs.
     python benchmarks/sleep_check.py tire 3000:0.05 5000:0.15     # load [N] : slip
     python benchmarks/sleep_check.py plate 0.1:5000 0.2:5000      # radius [m] : load [N]
     python benchmarks/sleep_check.py tire 3000:0.05 --config config/test/smoke.yaml
+    python benchmarks/sleep_check.py plate 0.1:5000 --bed results/repeat0/beds/plate_standard.npz
 
 Sleep criterion: the config's ``dem.sleep`` keys (``enabled`` forced on for the second run).
 """
@@ -21,7 +22,9 @@ import tempfile
 import numba
 
 from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+from tiresnow.dem.packing import load_bed
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
+from tiresnow.rigs.base import with_base
 
 SKIP = ("wall_time_s", "seed", "n_particles", "dt_s", "sim_time_s", "bed_depth_m", "load_N", "slip",
         "radius_m", "asleep_fraction")
@@ -49,13 +52,18 @@ def main(argv=None):
     ap.add_argument("cells", nargs="+", help="tire: LOAD:SLIP; plate: RADIUS:LOAD")
     ap.add_argument("--config", action="append", default=[], help="YAML merged over config/config.yaml")
     ap.add_argument("--json", help="write both summaries of every cell here")
+    ap.add_argument("--bed", help="a bed saved by the study (results/{run}/beds/*.npz) instead of packing one")
     args = ap.parse_args(argv)
     numba.set_num_threads(1)
     paths = [DEFAULT_CONFIG_PATH] + args.config
     awake_cfg = load_config(*paths, overrides={"dem": {"sleep": {"enabled": False}}, "recording": {"enabled": False}})
     sleep_cfg = load_config(*paths, overrides={"dem": {"sleep": {"enabled": True}}, "recording": {"enabled": False}})
     print("sleep criterion:", json.dumps(sleep_cfg["dem"]["sleep"]), flush=True)
-    bed = make_tire_bed(awake_cfg, 0) if args.rig == "tire" else make_plate_bed(awake_cfg)
+    if args.bed:  # the same grains as the study's; the base is applied when the rig builds its run
+        bed = with_base(load_bed(args.bed), awake_cfg)
+    else:
+        bed = make_tire_bed(awake_cfg, 0) if args.rig == "tire" else make_plate_bed(awake_cfg)
+    print(f"bed: {bed.n_particles} grains, base {bed.base}", flush=True)
     out = {}
     for cell in args.cells:
         a, b = (float(x) for x in cell.split(":"))

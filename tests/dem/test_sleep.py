@@ -112,3 +112,6 @@ def test_bad_sleep_criteria_are_refused_naming_the_key():
         SleepCriterion(1e-3, -1.0, 0.01)
     with pytest.raises(ValueError, match="body_distance_m"):
         SleepCriterion(1e-3, 1e-3, float("nan"))
+    with pytest.raises(ValueError, match="rest_time_s"):  # more steps than the int32 counter holds
+        SleepCriterion(1e-3, 3.0e4, 0.01).rest_steps(1e-5)
+    assert SleepCriterion(1e-3, 2.0e4, 0.01).rest_steps(1e-5) == 2_000_000_000

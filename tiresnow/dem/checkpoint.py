@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-FORMAT_VERSION = 2  # 2: the sleeping grains' state (asleep, quiet)
+FORMAT_VERSION = 3  # 2: the sleeping grains' state (asleep, quiet); 3: quiet int32
 
 _PARTICLE = ("positions", "velocities", "angular_velocities", "forces", "torques", "external_forces", "radii",
              "masses", "materials_index", "fixed", "_pos_build", "asleep", "quiet")

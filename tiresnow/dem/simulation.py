@@ -154,7 +154,7 @@ class Simulation:
         self.materials_index = np.zeros(0, dtype=np.int64)
         self.fixed = np.zeros(0, dtype=bool)
         self.asleep = np.zeros(0, dtype=np.uint8)
-        self.quiet = np.zeros(0, dtype=np.int64)
+        self.quiet = np.zeros(0, dtype=np.int32)
 
         self._p_point = np.zeros((0, 3))
         self._p_normal = np.zeros((0, 3))
@@ -210,7 +210,7 @@ class Simulation:
         self.materials_index = np.concatenate([self.materials_index, mat])
         self.fixed = np.concatenate([self.fixed, np.broadcast_to(np.asarray(fixed, bool), (k,))])
         self.asleep = np.concatenate([self.asleep, np.zeros(k, dtype=np.uint8)])
-        self.quiet = np.concatenate([self.quiet, np.zeros(k, dtype=np.int64)])
+        self.quiet = np.concatenate([self.quiet, np.zeros(k, dtype=np.int32)])
         self._invalidate(particles_changed=True)
         return np.arange(n0, n0 + k)
 

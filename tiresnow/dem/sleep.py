@@ -55,8 +55,12 @@ class SleepCriterion:
             raise ValueError(f"sleep.body_distance_m must be >= 0 metres, got {self.body_distance_m!r}")
 
     def rest_steps(self, dt):
-        """The rest time in whole steps (at least 1)."""
-        return max(1, int(math.ceil(self.rest_time_s / dt - 1e-9)))
+        """The rest time in whole steps (at least 1; the per-grain counter is an int32)."""
+        n = max(1, int(math.ceil(self.rest_time_s / dt - 1e-9)))
+        if n > 2**31 - 1:
+            raise ValueError(f"sleep.rest_time_s = {self.rest_time_s!r} s is {n} steps of {dt:g} s, "
+                             f"more than the counter holds (2**31 - 1)")
+        return n
 
 
 @njit(cache=True)

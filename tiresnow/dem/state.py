@@ -16,7 +16,7 @@ Particles      ``pos, vel, omega, force, torque`` (N, 3) [m, m/s, rad/s, N, N m]
                ``inv_mass, inv_inertia`` (N,) (0: fixed sphere) [1/kg, 1/(kg m^2)];
                ``material`` (N,) int64; ``pos_build`` (N, 3) centres at the last list build [m];
                ``asleep`` (N,) uint8 (1: not integrated, :mod:`tiresnow.dem.sleep`), ``quiet``
-               (N,) int64 steps spent at rest
+               (N,) int32 steps spent at rest
 Planes         ``point, normal`` (P, 3) [m, -] (unit normal into the domain); ``mat`` (P,) int64
 Bodies         ``pos`` (B, 3), ``rot`` (B, 3, 3) local->world, ``axis`` (B, 3) (rot's 3rd column),
                ``vel, omega`` (B, 3); ``geom`` (B, 3) radius, half-width, edge radius [m];
