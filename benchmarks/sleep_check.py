@@ -27,11 +27,12 @@ from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tir
 from tiresnow.rigs.base import with_base
 
 SKIP = ("wall_time_s", "seed", "n_particles", "dt_s", "sim_time_s", "bed_depth_m", "load_N", "slip",
-        "radius_m", "asleep_fraction")
+        "radius_m", "asleep_fraction", "asleep_pair_fraction")
 
 
 def _compare(label, awake, dozing):
-    print(f"== {label}: asleep {dozing['asleep_fraction'] * 100:.1f} % of grain-steps; wall "
+    print(f"== {label}: asleep {dozing['asleep_fraction'] * 100:.1f} % of grain-steps, "
+          f"{dozing.get('asleep_pair_fraction', float('nan')) * 100:.1f} % of pair-steps skipped; wall "
           f"{awake['wall_time_s']:.0f} s awake, {dozing['wall_time_s']:.0f} s with sleep "
           f"(ratio {dozing['wall_time_s'] / awake['wall_time_s']:.2f})", flush=True)
     worst = 0.0

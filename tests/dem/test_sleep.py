@@ -1,7 +1,8 @@
 """Sleeping grains (tiresnow.dem.sleep): known answers on a small resting pile.
 
 - a pile at rest falls asleep and its walls still carry exactly its weight (the wall contacts
-  of sleeping grains are evaluated), and a sleeping grain does not move at all;
+  of sleeping grains are evaluated), a sleeping grain does not move at all, and the pair-step
+  counters then count every listed pair as skipped;
 - a plate lowered towards it wakes exactly the grains whose surface comes within the set
   distance of the plate's (and those touching a grain that moves), and the rest stay asleep;
 - pressed into the pile, the plate meets the same force with sleep on as with every grain awake.
@@ -54,8 +55,13 @@ def test_a_pile_at_rest_sleeps_and_its_walls_still_carry_its_weight():
     sim.run(0.002)
     assert sim.n_asleep == sim.n_particles
     x = sim.positions.copy()
+    pairs0, skipped0, steps0 = sim.pair_steps, sim.asleep_pair_steps, sim.step_count
     sim.run(0.002)
     assert np.array_equal(sim.positions, x)  # sleeping grains are not integrated
+    # every listed pair had both grains asleep in each of these steps: the force loop skipped all
+    assert sim.neighbor_count() > sim.n_particles
+    assert sim.pair_steps - pairs0 == (sim.step_count - steps0) * sim.neighbor_count()
+    assert sim.asleep_pair_steps - skipped0 == sim.pair_steps - pairs0
     weight = float(sim.masses.sum()) * 9.81
     walls_z = sum(sim.plane_load(k)[2] for k in range(5))  # floor + side walls (they carry some by friction)
     assert walls_z == pytest.approx(-weight, rel=2e-3)

@@ -22,14 +22,15 @@ from pathlib import Path
 
 import numpy as np
 
-FORMAT_VERSION = 3  # 2: the sleeping grains' state (asleep, quiet); 3: quiet int32
+FORMAT_VERSION = 3  # 2: the sleeping grains' state (asleep, quiet); 3: quiet int32, the pair-step counters
 
 _PARTICLE = ("positions", "velocities", "angular_velocities", "forces", "torques", "external_forces", "radii",
              "masses", "materials_index", "fixed", "_pos_build", "asleep", "quiet")
 _BONDS = ("bonds_ij", "bonds_par", "bonds_state", "bonds_broken")
 _LISTS = ("start", "nbr", "hist", "rhist", "wstart", "wid", "whist", "wrhist")  # Lists' first 8 (the rest: map_bonds)
 _BODY = ("pos", "rot", "axis", "vel", "omega", "pos_build", "axis_build")
-_SCALARS = ("time", "step_count", "n_rebuilds", "bonds_broken_total", "bonds_sintered_total", "asleep_sphere_steps")
+_SCALARS = ("time", "step_count", "n_rebuilds", "bonds_broken_total", "bonds_sintered_total", "asleep_sphere_steps",
+            "pair_steps", "asleep_pair_steps")
 
 
 class CheckpointError(ValueError):

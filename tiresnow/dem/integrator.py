@@ -28,7 +28,7 @@ from ._numba import FASTMATH, njit, prange
 from .bonds import map_bonds
 from .forces import compute_forces, sum_chunks, sum_walls
 from .neighbors import build_pair_list, build_wall_list
-from .sleep import update_sleep
+from .sleep import sleeping_pairs, update_sleep
 from .state import Lists
 
 STATUS_OK = 0
@@ -37,7 +37,8 @@ STATUS_SPEED = 2
 STATUS_DOMAIN = 3
 
 # counters layout
-C_REBUILDS, C_BROKEN, C_STATUS, C_INDEX, C_STEPS, C_ASLEEP = range(6)
+C_REBUILDS, C_BROKEN, C_STATUS, C_INDEX, C_STEPS, C_ASLEEP, C_PAIRS, C_PAIRS_ASLEEP = range(8)
+N_COUNTERS = 8
 
 
 @njit(inline="always", cache=True)
@@ -186,8 +187,9 @@ def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
     Particles, ``W`` Planes, ``B`` Bodies, ``BD`` Bonds, ``L`` Lists, ``T`` Table, ``S`` Scratch.
     ``P.force, P.torque, S.wall_out`` must hold the loads at ``t0`` on entry and hold those at
     the end time on return. Returns the lists, rebuilt or not (a new
-    :class:`~tiresnow.dem.state.Lists`). ``counters`` (int64, 6): rebuilds, bonds broken, status,
-    offending particle, steps completed, sphere-steps asleep.
+    :class:`~tiresnow.dem.state.Lists`). ``counters`` (int64, ``N_COUNTERS``): rebuilds, bonds broken,
+    status, offending particle, steps completed, sphere-steps asleep, pair-list entries summed over
+    the steps, and those of them with both grains asleep (skipped by the force loop).
     """
     dt = prm.dt
     gravity = prm.gravity
@@ -220,9 +222,12 @@ def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
             B.pos_build[:] = B.pos
             B.axis_build[:] = B.axis
             counters[C_REBUILDS] += 1
+        counters[C_PAIRS] += L.start[L.start.shape[0] - 1]
         if prm.sleep_steps > 0:
-            counters[C_ASLEEP] += update_sleep(prm.sleep_speed, prm.sleep_steps, prm.sleep_body_distance,
-                                               P, B, BD, L, S.stir)
+            dozing = update_sleep(prm.sleep_speed, prm.sleep_steps, prm.sleep_body_distance, P, B, BD, L, S.stir)
+            counters[C_ASLEEP] += dozing
+            if dozing > 1:
+                counters[C_PAIRS_ASLEEP] += sleeping_pairs(P.asleep, L.start, L.nbr)
         counters[C_BROKEN] += compute_forces(P, W, B, BD, L, T, prm.rolling_model, prm.eta_r, dt,
                                              S.f_buf, S.t_buf, S.wall_buf)
         nbad = _reduce_kick_check(dt, gravity, prm.damp_factor, S.f_buf, S.t_buf, P.ext_force, P.vel, P.omega,

@@ -138,6 +138,8 @@ class Simulation:
         self.bonds_broken_total = 0
         self.bonds_sintered_total = 0
         self.asleep_sphere_steps = 0   # sum over the steps run of the spheres asleep (tiresnow.dem.sleep)
+        self.pair_steps = 0            # sum over the steps run of the pair-list entries
+        self.asleep_pair_steps = 0     # ... of those with both grains asleep (skipped by the force loop)
         self.sintering = None   # (BondModel, min_pressure) once enable_pressure_sintering is called
         self._observers = []
         self._updaters = []
@@ -561,7 +563,7 @@ class Simulation:
     def _advance(self, n, prm, inv_mass, inv_inertia, scratch):
         if self._needs_rebuild:
             self._ensure_lists()
-        counters = np.zeros(6, dtype=np.int64)
+        counters = np.zeros(_int.N_COUNTERS, dtype=np.int64)
         self._lists = _int.advance(n, self.time, prm, self._particles(inv_mass, inv_inertia), self._planes(),
                                    self._bodies(), self._bonds(), self._lists, self._table(), scratch, counters)
         dt = prm.dt
@@ -571,6 +573,8 @@ class Simulation:
         self.n_rebuilds += int(counters[_int.C_REBUILDS])
         self.bonds_broken_total += int(counters[_int.C_BROKEN])
         self.asleep_sphere_steps += int(counters[_int.C_ASLEEP])
+        self.pair_steps += int(counters[_int.C_PAIRS])
+        self.asleep_pair_steps += int(counters[_int.C_PAIRS_ASLEEP])
         status = int(counters[_int.C_STATUS])
         if status != _int.STATUS_OK:
             i = int(counters[_int.C_INDEX])
@@ -593,6 +597,11 @@ class Simulation:
     def asleep_fraction(self):
         """Mean fraction of the spheres asleep over the steps run so far (0 without sleeping)."""
         return self.asleep_sphere_steps / (self.n_particles * self.step_count) if self.step_count else 0.0
+
+    def asleep_pair_fraction(self):
+        """Fraction of the pair-list entries, summed over the steps run, with both grains asleep:
+        the pair evaluations the force loop skipped (0 without sleeping)."""
+        return self.asleep_pair_steps / self.pair_steps if self.pair_steps else 0.0
 
     @property
     def n_bonds_intact(self):

@@ -185,6 +185,7 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
     summary.update(unload_plate(sim, cfg, plate, share, load_N, radius_m, probe, every, hold, sinkage,
                                 summary["contact_force_N"], equilibrium))
     summary.update({"sim_time_s": float(sim.time), "wall_time_s": float(time.perf_counter() - wall0),
-                    "asleep_fraction": float(sim.asleep_fraction())})
+                    "asleep_fraction": float(sim.asleep_fraction()),
+                    "asleep_pair_fraction": float(sim.asleep_pair_fraction())})
     finish_run(out_dir, probe, probe.columns(), summary, cfg=cfg, kind="plate_run")  # the time series runs on through the unload step
     return summary

@@ -402,6 +402,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
                     "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
                     "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
                     "asleep_fraction": float(sim.asleep_fraction()),
+                    "asleep_pair_fraction": float(sim.asleep_pair_fraction()),
                     "radius_m": float(r), "width_m": float(b),
                     "seed": int(bed.seed), "surface_m": float(surface)})
     c = sim.body(tire).position
