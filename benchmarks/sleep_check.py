@@ -1,9 +1,10 @@
 """Sleeping grains, measured: each tire and plate cell with every grain awake and with ``dem.sleep``.
 
 Prints, per cell, every numeric summary quantity of the all-awake run, its relative change with
-sleeping grains on, the mean fraction of grains asleep and the wall times of both runs (one
-thread each, run one after the other in the same process: on a shared machine only their ratio
-means anything). The bed is packed once per cell kind and shared by both runs.
+sleeping grains on, the mean fraction of grain-steps asleep and of pair evaluations skipped (what
+the engine saves), and the wall and CPU times of both runs (one thread each, awake and asleep
+alternating in the same process: on a shared machine only their ratio means anything, and the
+process's CPU time less disturbed by other work than the wall clock). The bed is packed once per cell kind and shared by both runs.
 
     python benchmarks/sleep_check.py tire 3000:0.05 5000:0.15     # load [N] : slip
     python benchmarks/sleep_check.py plate 0.1:5000 0.2:5000      # radius [m] : load [N]
@@ -18,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import tempfile
+import time
 
 import numba
 
@@ -27,14 +29,15 @@ from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tir
 from tiresnow.rigs.base import with_base
 
 SKIP = ("wall_time_s", "seed", "n_particles", "dt_s", "sim_time_s", "bed_depth_m", "load_N", "slip",
-        "radius_m", "asleep_fraction", "asleep_pair_fraction")
+        "radius_m", "asleep_fraction", "asleep_pair_fraction", "cpu_s")
 
 
 def _compare(label, awake, dozing):
     print(f"== {label}: asleep {dozing['asleep_fraction'] * 100:.1f} % of grain-steps, "
           f"{dozing.get('asleep_pair_fraction', float('nan')) * 100:.1f} % of pair-steps skipped; wall "
           f"{awake['wall_time_s']:.0f} s awake, {dozing['wall_time_s']:.0f} s with sleep "
-          f"(ratio {dozing['wall_time_s'] / awake['wall_time_s']:.2f})", flush=True)
+          f"(ratio {dozing['wall_time_s'] / awake['wall_time_s']:.2f}); CPU {awake['cpu_s']:.0f} s / "
+          f"{dozing['cpu_s']:.0f} s (ratio {dozing['cpu_s'] / awake['cpu_s']:.2f})", flush=True)
     worst = 0.0
     for k, v in awake.items():
         if k in SKIP or isinstance(v, bool) or not isinstance(v, (int, float)) or k not in dozing:
@@ -71,10 +74,12 @@ def main(argv=None):
         res = []
         for cfg in (awake_cfg, sleep_cfg):
             with tempfile.TemporaryDirectory() as d:
+                cpu0 = time.process_time()
                 if args.rig == "tire":
                     res.append(run_tire_test(cfg, bed, a, b, 0, d, progress=False))
                 else:
                     res.append(run_plate_test(cfg, bed, a, b, d, progress=False))
+                res[-1]["cpu_s"] = time.process_time() - cpu0
         label = f"tire {a:.0f} N, s = {b:g}" if args.rig == "tire" else f"plate r = {a:g} m, {b:.0f} N"
         _compare(label, *res)
         out[cell] = res
