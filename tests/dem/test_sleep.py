@@ -67,6 +67,23 @@ def test_a_pile_at_rest_sleeps_and_its_walls_still_carry_its_weight():
     assert walls_z == pytest.approx(-weight, rel=2e-3)
 
 
+def test_a_fixed_sphere_never_sleeps_nor_counts_as_asleep():
+    sim, _ = _pile()
+    bottom = sim.positions[:, 2] < 2.0 * R
+    sim.fixed[bottom] = True  # the bottom layer held fixed (a rough base)
+    sim.run(0.15)
+    sim.background_damping = 0.0
+    sim.sleep = CRIT
+    sim.run(0.002)
+    free = sim.n_particles - N_SIDE * N_SIDE
+    assert bottom.sum() == N_SIDE * N_SIDE
+    assert sim.n_asleep == free and not sim.asleep[bottom].any()
+    assert sim.asleep_fraction() <= 1.0
+    steps0, asleep0 = sim.step_count, sim.asleep_sphere_steps
+    sim.run(0.001)
+    assert sim.asleep_sphere_steps - asleep0 == free * (sim.step_count - steps0)  # the free grains, not the fixed
+
+
 def test_a_plate_wakes_the_grains_within_the_set_distance_and_no_others():
     sim, w = _settled(CRIT)
     sim.run(0.002)

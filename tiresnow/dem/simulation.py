@@ -591,12 +591,14 @@ class Simulation:
 
     @property
     def n_asleep(self):
-        """Number of spheres asleep now (:mod:`tiresnow.dem.sleep`)."""
+        """Number of spheres asleep now (:mod:`tiresnow.dem.sleep`; fixed spheres never sleep)."""
         return int(self.asleep.sum())
 
     def asleep_fraction(self):
-        """Mean fraction of the spheres asleep over the steps run so far (0 without sleeping)."""
-        return self.asleep_sphere_steps / (self.n_particles * self.step_count) if self.step_count else 0.0
+        """Mean fraction of the free (not fixed) spheres asleep over the steps run so far (0 without
+        sleeping)."""
+        free = self.n_particles - int(self.fixed.sum())
+        return self.asleep_sphere_steps / (free * self.step_count) if self.step_count and free else 0.0
 
     def asleep_pair_fraction(self):
         """Fraction of the pair-list entries, summed over the steps run, with both grains asleep:

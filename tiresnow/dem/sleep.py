@@ -12,7 +12,9 @@ drift and before the forces:
 * a sleeping grain that is stirred wakes at once, before this step's forces are evaluated, so
   the step that follows integrates it under the full load.
 
-A sleeping grain still pushes on awake ones: every pair with an awake grain, and every wall
+Fixed spheres (a rough base's layer, a frozen base's anchors) are never integrated and never
+asleep, so the pairs they are in are evaluated as with sleep off and they do not count as
+sleeping grains. A sleeping grain still pushes on awake ones: every pair with an awake grain, and every wall
 contact, is evaluated as before. Pairs of two sleeping grains are skipped in the force loop
 (they stay listed, so their contact history and bond state are kept as they were: with both
 grains frozen, neither would change). Since the skipped pairs are the expensive part of a step,
@@ -120,7 +122,11 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
         if asleep[i] == 0 and _moving(vel, omega, radius, i, v2):
             stir[j] = 1
     dozing = 0
+    inv_mass = P.inv_mass
     for i in range(n):
+        if inv_mass[i] == 0.0:  # a fixed sphere (a base's anchor) is never integrated: it does not sleep
+            asleep[i] = 0
+            continue
         if asleep[i]:
             if stir[i]:
                 asleep[i] = 0
