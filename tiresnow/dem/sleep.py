@@ -65,38 +65,54 @@ class SleepCriterion:
         return n
 
 
+MOVING = 2   # stir flags: an awake grain faster than the criterion
+STIRRED = 1  # ... a grain near a body, or touching / bonded to a moving one
+
+
 @njit(cache=True)
 def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
     """Apply the criterion (module docstring) to ``P.asleep`` and ``P.quiet`` (steps spent neither
-    moving nor stirred), in place. ``stir`` (N,) uint8 scratch. Returns the number of grains
-    asleep after the update."""
+    moving nor stirred), in place. ``stir`` (N,) uint8 scratch (flags ``MOVING``, ``STIRRED``).
+    Returns the number of grains asleep after the update.
+
+    Cost: one pass over the grains (speeds, and the distance to a body only for grains inside its
+    bounding sphere grown by ``body_distance``), one over the pair list reading one flag byte per
+    grain, and the distance of a pair only where one of its grains moves."""
     pos, vel, omega, radius = P.pos, P.vel, P.omega, P.radius
     asleep, quiet = P.asleep, P.quiet
     start, nbr = L.start, L.nbr
     pair_bond, broken = L.pair_bond, BD.broken
     n = pos.shape[0]
     v2 = speed * speed
-    stir[:] = 0
-    # a grain near a rigid body
+    r_max = radius.max() if n > 0 else 0.0
+    # a grain moving, and a grain near a rigid body (the exact distance only inside the body's
+    # bounding sphere, radius^2 + half-width^2, grown by body_distance and the largest grain)
     nb = B.pos.shape[0]
-    if nb > 0:
+    for i in range(n):
+        stir[i] = MOVING if (asleep[i] == 0 and _moving(vel, omega, radius, i, v2)) else 0
+    for b in range(nb):
+        reach = math.sqrt(B.geom[b, 0] ** 2 + B.geom[b, 1] ** 2) + body_distance + r_max
+        reach2 = reach * reach
+        cx, cy, cz = B.pos[b, 0], B.pos[b, 1], B.pos[b, 2]
         for i in range(n):
-            x, y, z, r = pos[i, 0], pos[i, 1], pos[i, 2], radius[i]
-            for b in range(nb):
-                dist, ux, uy, uz = rounded_cylinder_distance(
-                    x, y, z, B.pos[b, 0], B.pos[b, 1], B.pos[b, 2], B.axis[b, 0], B.axis[b, 1], B.axis[b, 2],
-                    B.geom[b, 0], B.geom[b, 1], B.geom[b, 2])
-                if dist - r < body_distance:
-                    stir[i] = 1
-                    break
+            x, y, z = pos[i, 0], pos[i, 1], pos[i, 2]
+            if (x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2 >= reach2 or stir[i] & STIRRED:
+                continue
+            dist, ux, uy, uz = rounded_cylinder_distance(
+                x, y, z, cx, cy, cz, B.axis[b, 0], B.axis[b, 1], B.axis[b, 2],
+                B.geom[b, 0], B.geom[b, 1], B.geom[b, 2])
+            if dist - radius[i] < body_distance:
+                stir[i] |= STIRRED
     # a grain touching or bonded to an awake moving one (the half list holds each pair once)
     for i in range(n):
-        mi = asleep[i] == 0 and _moving(vel, omega, radius, i, v2)
+        mi = stir[i] & MOVING
         for k in range(start[i], start[i + 1]):
             j = nbr[k]
-            mj = asleep[j] == 0 and _moving(vel, omega, radius, j, v2)
+            mj = stir[j] & MOVING
             if not (mi or mj):
                 continue
+            if (not mj or stir[i] & STIRRED) and (not mi or stir[j] & STIRRED):
+                continue  # nothing this pair could add
             bk = pair_bond[k]
             linked = bk >= 0 and broken[bk] == 0
             if not linked:
@@ -107,9 +123,9 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
                 linked = dx * dx + dy * dy + dz * dz < rs * rs
             if linked:
                 if mj:
-                    stir[i] = 1
+                    stir[i] |= STIRRED
                 if mi:
-                    stir[j] = 1
+                    stir[j] |= STIRRED
     # bonds whose pair is not listed
     for q in range(L.orphans.shape[0]):
         k = L.orphans[q]
@@ -117,10 +133,10 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
             continue
         i = BD.ij[k, 0]
         j = BD.ij[k, 1]
-        if asleep[j] == 0 and _moving(vel, omega, radius, j, v2):
-            stir[i] = 1
-        if asleep[i] == 0 and _moving(vel, omega, radius, i, v2):
-            stir[j] = 1
+        if stir[j] & MOVING:
+            stir[i] |= STIRRED
+        if stir[i] & MOVING:
+            stir[j] |= STIRRED
     dozing = 0
     inv_mass = P.inv_mass
     for i in range(n):
@@ -128,12 +144,12 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
             asleep[i] = 0
             continue
         if asleep[i]:
-            if stir[i]:
+            if stir[i] & STIRRED:
                 asleep[i] = 0
                 quiet[i] = 0
             else:
                 dozing += 1
-        elif stir[i] or _moving(vel, omega, radius, i, v2):
+        elif stir[i]:
             quiet[i] = 0
         else:
             quiet[i] += 1
