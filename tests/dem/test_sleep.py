@@ -67,6 +67,18 @@ def test_a_pile_at_rest_sleeps_and_its_walls_still_carry_its_weight():
     assert walls_z == pytest.approx(-weight, rel=2e-3)
 
 
+def test_an_applied_force_wakes_a_sleeping_grain():
+    sim, _ = _settled(CRIT)
+    sim.run(0.002)
+    assert sim.n_asleep == sim.n_particles
+    top = int(np.argmax(sim.positions[:, 2]))
+    x = sim.positions[top].copy()
+    sim.external_forces[top] = (0.0, 0.0, 50.0 * float(sim.masses[top]) * 9.81)  # lifts it off the pile
+    sim.run(0.002)
+    assert sim.asleep[top] == 0
+    assert sim.positions[top, 2] > x[2] + 0.1 * R
+
+
 def test_a_fixed_sphere_never_sleeps_nor_counts_as_asleep():
     sim, _ = _pile()
     bottom = sim.positions[:, 2] < 2.0 * R

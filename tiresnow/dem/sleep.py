@@ -4,8 +4,9 @@ The criterion (:class:`SleepCriterion`, config ``dem.sleep.*``), checked every s
 drift and before the forces:
 
 * a grain is *moving* when its speed, or its surface speed |omega| r, exceeds ``speed_m_s``;
-* a grain is *stirred* when it touches, or is bonded to, an awake moving grain, or when the
-  surface of a rigid body is closer than ``body_distance_m`` to its surface;
+* a grain is *stirred* when it touches, or is bonded to, an awake moving grain, when the
+  surface of a rigid body is closer than ``body_distance_m`` to its surface, or when an external
+  force is applied to it (``Simulation.external_forces``);
 * an awake grain that has been neither moving nor stirred for ``rest_time_s`` falls asleep: its
   velocity and spin are set to zero (so an awake neighbour's dashpot sees a grain at rest, as
   its frozen position says) and it is no longer kicked or drifted;
@@ -88,8 +89,11 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
     # a grain moving, and a grain near a rigid body (the exact distance only inside the body's
     # bounding sphere, radius^2 + half-width^2, grown by body_distance and the largest grain)
     nb = B.pos.shape[0]
+    ext = P.ext_force
     for i in range(n):
         stir[i] = MOVING if (asleep[i] == 0 and _moving(vel, omega, radius, i, v2)) else 0
+        if ext[i, 0] != 0.0 or ext[i, 1] != 0.0 or ext[i, 2] != 0.0:
+            stir[i] |= STIRRED  # an applied force: the grain must answer it
     for b in range(nb):
         reach = math.sqrt(B.geom[b, 0] ** 2 + B.geom[b, 1] ** 2) + body_distance + r_max
         reach2 = reach * reach
