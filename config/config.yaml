@@ -117,7 +117,7 @@ dem:
   output_interval_s: 0.002        # time-series sampling
   threads: 1                      # per DEM job (Snakemake runs jobs in parallel)
   sleep:                          # sleeping grains (tiresnow.dem.sleep): at rest, far from the bodies
-    enabled: false                # off: 1-2 % of grains asleep on today's bed, nothing to gain (README)
+    enabled: true                 # on: bias within 1 % or the repeat SD on the tire and plate cells (README)
     speed_m_s: 0.001              # a grain faster than this (or |omega| r) is moving
     rest_time_s: 0.005            # neither moving nor stirred this long -> asleep
     body_distance_m: 0.05         # a grain this close to a tire or plate surface stays awake

@@ -662,7 +662,7 @@ properties:
           enabled:
             description: "Let grains sleep."
             type: boolean
-            default: false
+            default: true
           speed_m_s:
             description: "A grain whose speed, or surface speed |omega| r, exceeds this is moving [m/s]."
             type: number
