@@ -1,7 +1,8 @@
 """Sleeping grains (tiresnow.dem.sleep): known answers on a small resting pile.
 
 - a pile at rest falls asleep and its walls still carry exactly its weight (the wall contacts
-  of sleeping grains are evaluated), and a sleeping grain does not move at all;
+  of sleeping grains are evaluated), a sleeping grain does not move at all, and the pair-step
+  counters then count every listed pair as skipped;
 - a plate lowered towards it wakes exactly the grains whose surface comes within the set
   distance of the plate's (and those touching a grain that moves), and the rest stay asleep;
 - pressed into the pile, the plate meets the same force with sleep on as with every grain awake.
@@ -54,11 +55,45 @@ def test_a_pile_at_rest_sleeps_and_its_walls_still_carry_its_weight():
     sim.run(0.002)
     assert sim.n_asleep == sim.n_particles
     x = sim.positions.copy()
+    pairs0, skipped0, steps0 = sim.pair_steps, sim.asleep_pair_steps, sim.step_count
     sim.run(0.002)
     assert np.array_equal(sim.positions, x)  # sleeping grains are not integrated
+    # every listed pair had both grains asleep in each of these steps: the force loop skipped all
+    assert sim.neighbor_count() > sim.n_particles
+    assert sim.pair_steps - pairs0 == (sim.step_count - steps0) * sim.neighbor_count()
+    assert sim.asleep_pair_steps - skipped0 == sim.pair_steps - pairs0
     weight = float(sim.masses.sum()) * 9.81
     walls_z = sum(sim.plane_load(k)[2] for k in range(5))  # floor + side walls (they carry some by friction)
     assert walls_z == pytest.approx(-weight, rel=2e-3)
+
+
+def test_an_applied_force_wakes_a_sleeping_grain():
+    sim, _ = _settled(CRIT)
+    sim.run(0.002)
+    assert sim.n_asleep == sim.n_particles
+    top = int(np.argmax(sim.positions[:, 2]))
+    x = sim.positions[top].copy()
+    sim.external_forces[top] = (0.0, 0.0, 50.0 * float(sim.masses[top]) * 9.81)  # lifts it off the pile
+    sim.run(0.002)
+    assert sim.asleep[top] == 0
+    assert sim.positions[top, 2] > x[2] + 0.1 * R
+
+
+def test_a_fixed_sphere_never_sleeps_nor_counts_as_asleep():
+    sim, _ = _pile()
+    bottom = sim.positions[:, 2] < 2.0 * R
+    sim.fixed[bottom] = True  # the bottom layer held fixed (a rough base)
+    sim.run(0.15)
+    sim.background_damping = 0.0
+    sim.sleep = CRIT
+    sim.run(0.002)
+    free = sim.n_particles - N_SIDE * N_SIDE
+    assert bottom.sum() == N_SIDE * N_SIDE
+    assert sim.n_asleep == free and not sim.asleep[bottom].any()
+    assert sim.asleep_fraction() <= 1.0
+    steps0, asleep0 = sim.step_count, sim.asleep_sphere_steps
+    sim.run(0.001)
+    assert sim.asleep_sphere_steps - asleep0 == free * (sim.step_count - steps0)  # the free grains, not the fixed
 
 
 def test_a_plate_wakes_the_grains_within_the_set_distance_and_no_others():
@@ -112,3 +147,6 @@ def test_bad_sleep_criteria_are_refused_naming_the_key():
         SleepCriterion(1e-3, -1.0, 0.01)
     with pytest.raises(ValueError, match="body_distance_m"):
         SleepCriterion(1e-3, 1e-3, float("nan"))
+    with pytest.raises(ValueError, match="rest_time_s"):  # more steps than the int32 counter holds
+        SleepCriterion(1e-3, 3.0e4, 0.01).rest_steps(1e-5)
+    assert SleepCriterion(1e-3, 2.0e4, 0.01).rest_steps(1e-5) == 2_000_000_000

@@ -4,15 +4,18 @@ The criterion (:class:`SleepCriterion`, config ``dem.sleep.*``), checked every s
 drift and before the forces:
 
 * a grain is *moving* when its speed, or its surface speed |omega| r, exceeds ``speed_m_s``;
-* a grain is *stirred* when it touches, or is bonded to, an awake moving grain, or when the
-  surface of a rigid body is closer than ``body_distance_m`` to its surface;
+* a grain is *stirred* when it touches, or is bonded to, an awake moving grain, when the
+  surface of a rigid body is closer than ``body_distance_m`` to its surface, or when an external
+  force is applied to it (``Simulation.external_forces``);
 * an awake grain that has been neither moving nor stirred for ``rest_time_s`` falls asleep: its
   velocity and spin are set to zero (so an awake neighbour's dashpot sees a grain at rest, as
   its frozen position says) and it is no longer kicked or drifted;
 * a sleeping grain that is stirred wakes at once, before this step's forces are evaluated, so
   the step that follows integrates it under the full load.
 
-A sleeping grain still pushes on awake ones: every pair with an awake grain, and every wall
+Fixed spheres (a rough base's layer, a frozen base's anchors) are never integrated and never
+asleep, so the pairs they are in are evaluated as with sleep off and they do not count as
+sleeping grains. A sleeping grain still pushes on awake ones: every pair with an awake grain, and every wall
 contact, is evaluated as before. Pairs of two sleeping grains are skipped in the force loop
 (they stay listed, so their contact history and bond state are kept as they were: with both
 grains frozen, neither would change). Since the skipped pairs are the expensive part of a step,
@@ -55,42 +58,65 @@ class SleepCriterion:
             raise ValueError(f"sleep.body_distance_m must be >= 0 metres, got {self.body_distance_m!r}")
 
     def rest_steps(self, dt):
-        """The rest time in whole steps (at least 1)."""
-        return max(1, int(math.ceil(self.rest_time_s / dt - 1e-9)))
+        """The rest time in whole steps (at least 1; the per-grain counter is an int32)."""
+        n = max(1, int(math.ceil(self.rest_time_s / dt - 1e-9)))
+        if n > 2**31 - 1:
+            raise ValueError(f"sleep.rest_time_s = {self.rest_time_s!r} s is {n} steps of {dt:g} s, "
+                             f"more than the counter holds (2**31 - 1)")
+        return n
+
+
+MOVING = 2   # stir flags: an awake grain faster than the criterion
+STIRRED = 1  # ... a grain near a body, or touching / bonded to a moving one
 
 
 @njit(cache=True)
 def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
     """Apply the criterion (module docstring) to ``P.asleep`` and ``P.quiet`` (steps spent neither
-    moving nor stirred), in place. ``stir`` (N,) uint8 scratch. Returns the number of grains
-    asleep after the update."""
+    moving nor stirred), in place. ``stir`` (N,) uint8 scratch (flags ``MOVING``, ``STIRRED``).
+    Returns the number of grains asleep after the update.
+
+    Cost: one pass over the grains (speeds, and the distance to a body only for grains inside its
+    bounding sphere grown by ``body_distance``), one over the pair list reading one flag byte per
+    grain, and the distance of a pair only where one of its grains moves."""
     pos, vel, omega, radius = P.pos, P.vel, P.omega, P.radius
     asleep, quiet = P.asleep, P.quiet
     start, nbr = L.start, L.nbr
     pair_bond, broken = L.pair_bond, BD.broken
     n = pos.shape[0]
     v2 = speed * speed
-    stir[:] = 0
-    # a grain near a rigid body
+    r_max = radius.max() if n > 0 else 0.0
+    # a grain moving, and a grain near a rigid body (the exact distance only inside the body's
+    # bounding sphere, radius^2 + half-width^2, grown by body_distance and the largest grain)
     nb = B.pos.shape[0]
-    if nb > 0:
+    ext = P.ext_force
+    for i in range(n):
+        stir[i] = MOVING if (asleep[i] == 0 and _moving(vel, omega, radius, i, v2)) else 0
+        if ext[i, 0] != 0.0 or ext[i, 1] != 0.0 or ext[i, 2] != 0.0:
+            stir[i] |= STIRRED  # an applied force: the grain must answer it
+    for b in range(nb):
+        reach = math.sqrt(B.geom[b, 0] ** 2 + B.geom[b, 1] ** 2) + body_distance + r_max
+        reach2 = reach * reach
+        cx, cy, cz = B.pos[b, 0], B.pos[b, 1], B.pos[b, 2]
         for i in range(n):
-            x, y, z, r = pos[i, 0], pos[i, 1], pos[i, 2], radius[i]
-            for b in range(nb):
-                dist, ux, uy, uz = rounded_cylinder_distance(
-                    x, y, z, B.pos[b, 0], B.pos[b, 1], B.pos[b, 2], B.axis[b, 0], B.axis[b, 1], B.axis[b, 2],
-                    B.geom[b, 0], B.geom[b, 1], B.geom[b, 2])
-                if dist - r < body_distance:
-                    stir[i] = 1
-                    break
+            x, y, z = pos[i, 0], pos[i, 1], pos[i, 2]
+            if (x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2 >= reach2 or stir[i] & STIRRED:
+                continue
+            dist, ux, uy, uz = rounded_cylinder_distance(
+                x, y, z, cx, cy, cz, B.axis[b, 0], B.axis[b, 1], B.axis[b, 2],
+                B.geom[b, 0], B.geom[b, 1], B.geom[b, 2])
+            if dist - radius[i] < body_distance:
+                stir[i] |= STIRRED
     # a grain touching or bonded to an awake moving one (the half list holds each pair once)
     for i in range(n):
-        mi = asleep[i] == 0 and _moving(vel, omega, radius, i, v2)
+        mi = stir[i] & MOVING
         for k in range(start[i], start[i + 1]):
             j = nbr[k]
-            mj = asleep[j] == 0 and _moving(vel, omega, radius, j, v2)
+            mj = stir[j] & MOVING
             if not (mi or mj):
                 continue
+            if (not mj or stir[i] & STIRRED) and (not mi or stir[j] & STIRRED):
+                continue  # nothing this pair could add
             bk = pair_bond[k]
             linked = bk >= 0 and broken[bk] == 0
             if not linked:
@@ -101,9 +127,9 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
                 linked = dx * dx + dy * dy + dz * dz < rs * rs
             if linked:
                 if mj:
-                    stir[i] = 1
+                    stir[i] |= STIRRED
                 if mi:
-                    stir[j] = 1
+                    stir[j] |= STIRRED
     # bonds whose pair is not listed
     for q in range(L.orphans.shape[0]):
         k = L.orphans[q]
@@ -111,19 +137,23 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
             continue
         i = BD.ij[k, 0]
         j = BD.ij[k, 1]
-        if asleep[j] == 0 and _moving(vel, omega, radius, j, v2):
-            stir[i] = 1
-        if asleep[i] == 0 and _moving(vel, omega, radius, i, v2):
-            stir[j] = 1
+        if stir[j] & MOVING:
+            stir[i] |= STIRRED
+        if stir[i] & MOVING:
+            stir[j] |= STIRRED
     dozing = 0
+    inv_mass = P.inv_mass
     for i in range(n):
+        if inv_mass[i] == 0.0:  # a fixed sphere (a base's anchor) is never integrated: it does not sleep
+            asleep[i] = 0
+            continue
         if asleep[i]:
-            if stir[i]:
+            if stir[i] & STIRRED:
                 asleep[i] = 0
                 quiet[i] = 0
             else:
                 dozing += 1
-        elif stir[i] or _moving(vel, omega, radius, i, v2):
+        elif stir[i]:
             quiet[i] = 0
         else:
             quiet[i] += 1
@@ -134,6 +164,18 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
                     vel[i, c] = 0.0
                     omega[i, c] = 0.0
     return dozing
+
+
+@njit(cache=True)
+def sleeping_pairs(asleep, start, nbr):
+    """Entries of the pair list with both grains asleep: the pairs the force loop skips."""
+    count = 0
+    for i in range(start.shape[0] - 1):
+        if asleep[i]:
+            for k in range(start[i], start[i + 1]):
+                if asleep[nbr[k]]:
+                    count += 1
+    return count
 
 
 @njit(inline="always", cache=True)
