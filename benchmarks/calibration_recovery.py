@@ -13,6 +13,13 @@ parameter's best value, interval and whether it holds the truth, and the wall ti
     python benchmarks/calibration_recovery.py --domain small  # the rig tests' quarter bed (0.36 m, 4-6 plates of
                                                               # r 0.07 / 0.1 m): minutes instead of hours
     [--evaluations N] [--batch Q] [--true KEY=VALUE ...] [--target-seed S] [--configfile F]
+    python benchmarks/calibration_recovery.py --floor          # no search: the truth on the target bed
+                                                              # and on the calibration bed, point by point
+
+``--floor`` measures what bounds any calibration on the chosen domain before the search is paid
+for: the truth's own misfit to the target when it runs on the calibration bed (bed-to-bed
+scatter). A search cannot recover the target better than this floor, except by fitting the
+calibration bed's own scatter with wrong parameters.
 
 One numba thread per process (NUMBA_NUM_THREADS=1 recommended); evaluations run one after another.
 """
@@ -56,6 +63,8 @@ def main(argv=None):
     ap.add_argument("--batch", type=int)
     ap.add_argument("--true", type=parse_true, action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--target-seed", type=int, default=1, help="seed of the bed the target plates run on")
+    ap.add_argument("--floor", action="store_true",
+                    help="no search: the truth on the target bed and on the calibration bed, point by point")
     args = ap.parse_args(argv)
     over = SMALL if args.domain == "small" else {}
     search = {k: v for k, v in (("evaluations", args.evaluations), ("batch", args.batch)) if v is not None}
@@ -94,6 +103,10 @@ def main(argv=None):
               + ", ".join(f"r {r:g} F {f:g}: {1e3 * z:.2f} mm" for r, f, z in zip(target.radius_m, target.load_N, target.sinkage_m))
               + f"; all at rest {all(tresp['equilibrium'])}", flush=True)
         bed = make_plate_bed(rig) if shared else None
+        if args.floor:
+            ref = run_evaluation(rig, target, true, f"{tmp}/truth", dw, shared_bed=bed, log=lambda s: None)
+            print_floor(target, ref, rig["plate_test"]["seed"], time.perf_counter() - t0)
+            return
         k = [0]
 
         def evaluate(values):
@@ -127,6 +140,20 @@ def main(argv=None):
     print(yaml.safe_dump({"history": [{"k": e["k"], "misfit": round(e["misfit"], 4),
                                        **{kk.rsplit('.', 1)[-1]: float(f"{v:.4g}") for kk, v in e["values"].items()}}
                                       for e in state["evaluations"]]}, sort_keys=False, width=200))
+
+
+def print_floor(target, ref, seed, wall_s):
+    """The truth on the calibration bed against the target (the truth on another bed)."""
+    if ref.get("failed"):
+        print(f"the truth failed on the calibration bed: {ref['failure']}")
+        return
+    zr = np.asarray(ref["sinkage_m"])
+    for r, f, zt, z in zip(target.radius_m, target.load_N, target.sinkage_m, zr):
+        print(f"r {r:g} m, F {f:g} N: target {1e3 * zt:.2f} mm, truth on the calibration bed (seed {seed}) "
+              f"{1e3 * z:.2f} mm, {100 * (z / zt - 1):+.1f} %")
+    print(f"bed-to-bed floor: largest {100 * np.max(np.abs(zr / target.sinkage_m - 1)):.1f} %, "
+          f"rms {100 * math.sqrt(np.mean((zr / target.sinkage_m - 1) ** 2)):.1f} %, the truth's misfit "
+          f"{ref['misfit']:.4f}; at rest {all(ref['equilibrium'])}; {ref.get('n_particles')} grains; wall {wall_s:.0f} s")
 
 
 if __name__ == "__main__":
