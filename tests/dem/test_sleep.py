@@ -67,6 +67,25 @@ def test_a_pile_at_rest_sleeps_and_its_walls_still_carry_its_weight():
     assert walls_z == pytest.approx(-weight, rel=2e-3)
 
 
+def test_the_skipped_pair_count_is_the_listed_pairs_with_both_grains_asleep():
+    """Part of the pile awake (a grain lifted off it stirs its neighbours): step by step, the force
+    loop's count of skipped pairs equals a count over the pair list of the asleep flags it used."""
+    sim, _ = _settled(CRIT)
+    sim.run(0.002)
+    top = int(np.argmax(sim.positions[:, 2]))
+    sim.external_forces[top] = (0.0, 0.0, 50.0 * float(sim.masses[top]) * 9.81)
+    partial = 0
+    for _ in range(40):
+        before = sim.asleep_pair_steps
+        sim.run_steps(1)
+        start, nbr = sim._lists.start, sim._lists.nbr
+        rows = np.repeat(np.arange(sim.n_particles), np.diff(start))
+        both = int(np.count_nonzero(sim.asleep[rows] & sim.asleep[nbr[: len(rows)]]))
+        assert sim.asleep_pair_steps - before == both
+        partial += 0 < both < len(rows)
+    assert partial > 0  # the case is not all-or-nothing
+
+
 def test_an_applied_force_wakes_a_sleeping_grain():
     sim, _ = _settled(CRIT)
     sim.run(0.002)

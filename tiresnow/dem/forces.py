@@ -33,7 +33,8 @@ def compute_forces(P, W, B, BD, L, T, rolling_model, eta_r, dt, f_buf, t_buf, wa
     orphans apart), ``T`` :class:`~tiresnow.dem.state.Table`; ``rolling_model`` (int),
     ``eta_r`` [-], ``dt`` [s]; ``f_buf, t_buf`` (nt, N, 3), ``wall_buf`` (nt, P + B, 12).
     ``f_buf`` and ``t_buf`` must be zero on entry (the reductions leave them so).
-    Returns the number of bonds broken during this call.
+    Returns ``(broken, skipped)``: the bonds broken during this call, and the pair-list entries
+    skipped because both grains are asleep (:mod:`tiresnow.dem.sleep`).
     """
     # the fields as locals: the parallel loop below reads plain arrays
     pos, vel, omega, radius, mass = P.pos, P.vel, P.omega, P.radius, P.mass
@@ -54,6 +55,7 @@ def compute_forces(P, W, B, BD, L, T, rolling_model, eta_r, dt, f_buf, t_buf, wa
     plastic = yield_p.max() > 0.0  # loop-invariant: an elastic table keeps the elastic loop
     dozing = n > 0 and asleep.max() > 0  # loop-invariant: skip pairs of two sleeping grains
     broken_now = 0
+    skipped = 0
     for t in prange(nt):
         fb = f_buf[t]
         tb = t_buf[t]
@@ -73,6 +75,7 @@ def compute_forces(P, W, B, BD, L, T, rolling_model, eta_r, dt, f_buf, t_buf, wa
             for k in range(start[i], start[i + 1]):
                 j = nbr[k]
                 if si and asleep[j] != 0:
+                    skipped += 1
                     continue  # both frozen: history and bond state stay as they are (tiresnow.dem.sleep)
                 dx = pos[j, 0] - xi
                 dy = pos[j, 1] - yi
@@ -257,7 +260,7 @@ def compute_forces(P, W, B, BD, L, T, rolling_model, eta_r, dt, f_buf, t_buf, wa
                 continue
             broken_now += bond_force(k, pos, vel, omega, radius, inv_mass, bonds_ij, bonds_par,
                                      bonds_state, bonds_broken, dt, fb, tb)
-    return broken_now
+    return broken_now, skipped
 
 
 @njit(inline="always", cache=True)

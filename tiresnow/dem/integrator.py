@@ -28,7 +28,7 @@ from ._numba import FASTMATH, njit, prange
 from .bonds import map_bonds
 from .forces import compute_forces, sum_chunks, sum_walls
 from .neighbors import build_pair_list, build_wall_list
-from .sleep import sleeping_pairs, update_sleep
+from .sleep import update_sleep
 from .state import Lists
 
 STATUS_OK = 0
@@ -224,12 +224,12 @@ def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
             counters[C_REBUILDS] += 1
         counters[C_PAIRS] += L.start[L.start.shape[0] - 1]
         if prm.sleep_steps > 0:
-            dozing = update_sleep(prm.sleep_speed, prm.sleep_steps, prm.sleep_body_distance, P, B, BD, L, S.stir)
-            counters[C_ASLEEP] += dozing
-            if dozing > 1:
-                counters[C_PAIRS_ASLEEP] += sleeping_pairs(P.asleep, L.start, L.nbr)
-        counters[C_BROKEN] += compute_forces(P, W, B, BD, L, T, prm.rolling_model, prm.eta_r, dt,
-                                             S.f_buf, S.t_buf, S.wall_buf)
+            counters[C_ASLEEP] += update_sleep(prm.sleep_speed, prm.sleep_steps, prm.sleep_body_distance,
+                                               P, B, BD, L, S.stir)
+        broken, skipped = compute_forces(P, W, B, BD, L, T, prm.rolling_model, prm.eta_r, dt,
+                                         S.f_buf, S.t_buf, S.wall_buf)
+        counters[C_BROKEN] += broken
+        counters[C_PAIRS_ASLEEP] += skipped
         nbad = _reduce_kick_check(dt, gravity, prm.damp_factor, S.f_buf, S.t_buf, P.ext_force, P.vel, P.omega,
                                   P.force, P.torque, P.inv_mass, P.inv_inertia, P.asleep, pos, prm.domain_lo,
                                   prm.domain_hi, prm.v_max, bad)

@@ -488,9 +488,10 @@ class Simulation:
         """Evaluate the loads at the current state (used once before the first step)."""
         self._ensure_lists()
         f_buf, t_buf, w_buf = self._buffers()
-        self.bonds_broken_total += compute_forces(
+        broken, _ = compute_forces(
             self._particles(*self._inv()), self._planes(), self._bodies(), self._bonds(), self._lists,
             self._table(), ROLLING_MODELS[self.rolling_model], self.rolling_damping, self.dt, f_buf, t_buf, w_buf)
+        self.bonds_broken_total += broken
         reduce_buffers(f_buf, t_buf, w_buf, self.external_forces, self.forces, self.torques, self.wall_loads)
         self._forces_valid = True
 

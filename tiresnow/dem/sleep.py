@@ -166,18 +166,6 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
     return dozing
 
 
-@njit(cache=True)
-def sleeping_pairs(asleep, start, nbr):
-    """Entries of the pair list with both grains asleep: the pairs the force loop skips."""
-    count = 0
-    for i in range(start.shape[0] - 1):
-        if asleep[i]:
-            for k in range(start[i], start[i + 1]):
-                if asleep[nbr[k]]:
-                    count += 1
-    return count
-
-
 @njit(inline="always", cache=True)
 def _moving(vel, omega, radius, i, v2):
     s2 = vel[i, 0] ** 2 + vel[i, 1] ** 2 + vel[i, 2] ** 2
