@@ -30,6 +30,8 @@ from tiresnow.config import ConfigError, check_fidelity, load_config, merge
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 from tiresnow.rigs.base import KINDS, with_base
 
+from snow_scan import parse_pair  # (benchmarks/: the script's own folder is on sys.path)
+
 TIRE_KEYS = ("sinkage_m", "mu_eq", "net_traction_coefficient", "motion_resistance_N", "traction_N",
              "longitudinal_force_N", "torque_Nm", "vertical_force_N", "support_force_N", "rebound_ratio",
              "h1_m", "sinkage_drift_m", "steady", "bottom_slip_behind_m", "bottom_slip_ahead_m",
@@ -37,14 +39,6 @@ TIRE_KEYS = ("sinkage_m", "mu_eq", "net_traction_coefficient", "motion_resistanc
              "base_bonds_broken", "wall_time_s")
 PLATE_KEYS = ("sinkage_m", "equilibrium", "contact_force_N", "unloading_modulus_Pa_m", "sinking_rate_m_s", "overlap_ratio_p90",
               "bonds_broken", "bonds_sintered", "base_bonds_broken", "wall_time_s")
-
-
-def parse_pair(text):
-    a, sep, b = text.partition(":")
-    try:
-        return float(a), float(b)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected two numbers A:B") from None
 
 
 def _config(kind, overrides):

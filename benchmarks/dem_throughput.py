@@ -12,7 +12,12 @@ With ``--liggghts`` the same bed (same walls, materials, dt and skin; Hertz + ta
 ``liggghts`` package: ``apt-get install liggghts``) on 1 and 2 MPI ranks, in the same process
 run, and its rate is read from its "Loop time" line, so both engines meet the same machine load.
 
-Run: python benchmarks/dem_throughput.py [--steps 2000] [--quick] [--liggghts] [--cases rest bonded]
+``--rounds N`` repeats the cases (and LIGGGHTS) N times, interleaved (tiresnow's cases, then
+LIGGGHTS, then again), and ends with the best of the N rounds for each and tiresnow / LIGGGHTS on
+the bed at rest, thread count against rank count: on a machine whose speed drifts, the best of
+interleaved rounds compares the engines at the same moments.
+
+Run: python benchmarks/dem_throughput.py [--steps 2000] [--quick] [--liggghts] [--cases rest bonded] [--rounds 3]
 """
 
 from __future__ import annotations
@@ -173,9 +178,12 @@ def main(argv=None):
     ap.add_argument("--no-startup", action="store_true", help="skip the compile/start-up timing")
     ap.add_argument("--liggghts", action="store_true", help="also run LIGGGHTS on the same bed (1 and 2 ranks)")
     ap.add_argument("--cases", nargs="+", default=["rest", "plate", "bonded"], choices=["rest", "plate", "bonded"])
+    ap.add_argument("--rounds", type=int, default=1, help="interleaved repetitions; the best of them is printed")
     args = ap.parse_args(argv)
     if args.steps < 1:
         ap.error("--steps must be >= 1")
+    if args.rounds < 1:
+        ap.error("--rounds must be >= 1")
     b = bed(args.quick)
     print(f"bed: {b.n_particles} spheres, {b.size[0]} x {b.size[1]} m, surface {b.surface_height * 1e3:.1f} mm, "
           f"packing fraction {b.packing_fraction():.3f}")
@@ -183,19 +191,30 @@ def main(argv=None):
         with tempfile.TemporaryDirectory() as cache:
             print(f"JIT compile + first step (empty cache): {startup(cache, args.quick):.1f} s")
             print(f"cached start-up + first step:          {startup(cache, args.quick):.1f} s")
-    for case in args.cases:
-        for threads in (1, 2):
-            rate, rebuilds, sim = throughput(b, threads, args.steps, plate=case == "plate", bonded=case == "bonded")
-            extra = f", {len(sim.bonds_ij) / sim.n_particles:.2f} bonds per sphere" if case == "bonded" else ""
-            print(f"{case:5s} threads={threads}: {rate:.3g} particle-steps/s  "
-                  f"({rebuilds} list rebuilds in {args.steps} steps{extra})", flush=True)
-    if args.liggghts:
-        for ranks in (1, 2):
-            with tempfile.TemporaryDirectory() as work:
-                rate = liggghts(b, ranks, args.steps, work)
-            if rate is not None:
-                print(f"liggghts ranks={ranks}: {rate:.3g} particle-steps/s (LIGGGHTS-PUBLIC, same bed, dt, skin)",
-                      flush=True)
+    best = {}
+    for r in range(args.rounds):
+        tag = f"round {r + 1}: " if args.rounds > 1 else ""
+        for case in args.cases:
+            for threads in (1, 2):
+                rate, rebuilds, sim = throughput(b, threads, args.steps, plate=case == "plate", bonded=case == "bonded")
+                best[(case, threads)] = max(best.get((case, threads), 0.0), rate)
+                extra = f", {len(sim.bonds_ij) / sim.n_particles:.2f} bonds per sphere" if case == "bonded" else ""
+                print(f"{tag}{case:5s} threads={threads}: {rate:.3g} particle-steps/s  "
+                      f"({rebuilds} list rebuilds in {args.steps} steps{extra})", flush=True)
+        if args.liggghts:
+            for ranks in (1, 2):
+                with tempfile.TemporaryDirectory() as work:
+                    rate = liggghts(b, ranks, args.steps, work)
+                if rate is not None:
+                    best[("liggghts", ranks)] = max(best.get(("liggghts", ranks), 0.0), rate)
+                    print(f"{tag}liggghts ranks={ranks}: {rate:.3g} particle-steps/s (LIGGGHTS-PUBLIC, same bed, dt, "
+                          f"skin)", flush=True)
+    if args.rounds > 1:
+        print(f"best of {args.rounds} rounds: " + ", ".join(f"{c} {n}: {v:.3g}" for (c, n), v in best.items()))
+        for n in (1, 2):
+            if ("rest", n) in best and ("liggghts", n) in best:
+                print(f"tiresnow / LIGGGHTS at rest, {n} thread(s) / rank(s), best of {args.rounds}: "
+                      f"{best[('rest', n)] / best[('liggghts', n)]:.2f}")
     print(f"memory: {sim.memory_bytes() / sim.n_particles:.0f} B/particle "
           f"({sim.neighbor_count() / sim.n_particles:.2f} pair-list entries per particle)")
 
