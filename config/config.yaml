@@ -166,7 +166,8 @@ calibration:                      # fit the snow to measured plate data: snakema
       radii_m: [0.10, 0.15]       # plate sizes and load range the law holds over (the paper: 0.10-0.20 m, 1-5 kN)
       loads_N: [1000, 3000, 5000]
     points: []                    # or measured points: - {radius_m: 0.1, load_N: 1000, sinkage_m: 0.004}  (or pressure_Pa)
-  parameters:                     # what moves (dotted snow.* keys), in [low, high]; the rest stays as configured
+  parameters:                     # what moves (dotted snow.* keys), in [low, high]; the rest stays as configured;
+                                  # tied: [keys] sets more keys to the same value (e.g. {key: snow.bonds.tensile_strength_Pa, ..., tied: [snow.bonds.shear_strength_Pa]})
     - {key: snow.bonds.young_modulus_Pa, low: 3.0e+5, high: 5.0e+6, scale: log}
     - {key: snow.pressure_sintering.pressure_Pa, low: 2.5e+5, high: 3.0e+6, scale: log}
   density_weight: 1.0             # bulk density's log error in the misfit beside the plates' (0: report only)

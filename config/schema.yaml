@@ -930,7 +930,7 @@ properties:
                 pressure_Pa: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+8, description: "Mean plate pressure F / (pi r^2) [Pa]."}
                 sinkage_m: {type: number, exclusiveMinimum: 0.0, maximum: 2.0, description: "Measured sinkage [m]."}
       parameters:
-        description: "The snow micro-parameters that move, each {key: a numeric config path under snow., low, high, scale: log | linear}; every other key stays as configured."
+        description: "The snow micro-parameters that move, each {key: a numeric config path under snow., low, high, scale: log | linear, tied: [more keys set to the same value] (optional)}; every other key stays as configured."
         type: array
         minItems: 1
         maxItems: 6
@@ -946,6 +946,12 @@ properties:
             low: {type: number, description: "Lower bound, in the key's unit."}
             high: {type: number, description: "Upper bound, in the key's unit."}
             scale: {type: string, enum: [log, linear], default: log, description: "Search scale: log (bounds > 0) or linear."}
+            tied:
+              description: "More snow.* keys set to this parameter's value at every evaluation (one search dimension; e.g. snow.bonds.shear_strength_Pa tied to snow.bonds.tensile_strength_Pa); each must accept the bounds."
+              type: array
+              items: {type: string, pattern: "^snow(\\.[a-z_A-Z0-9]+)+$"}
+              maxItems: 4
+              uniqueItems: true
       density_weight:
         description: "Weight of the bulk-density log error in the misfit, beside the sinkage points' [-] (0: reported, not fitted)."
         type: number

@@ -126,3 +126,44 @@ def test_the_compacting_preset_sinters_inside_hertz_on_a_frozen_base():
                                  np.array([1]), p_s, none, np.zeros(0, np.uint8))) == 1
 
     assert sinters(0.01) and not sinters(0.8 * threshold)
+
+
+STRENGTH = {"key": "snow.bonds.tensile_strength_Pa", "low": 5e3, "high": 2e5, "tied": ["snow.bonds.shear_strength_Pa"]}
+
+
+def test_a_tied_key_moves_with_its_parameter_and_nothing_else_does():
+    from tiresnow.calibration.evaluate import candidate_config
+    from tiresnow.calibration.parameters import parameters_from_config
+
+    cfg = load_config(overrides={"calibration": {"parameters": [STRENGTH]}})
+    check_fidelity(cfg)
+    params = parameters_from_config(cfg["calibration"])
+    rig = calibration_rig_config(cfg)
+    c = candidate_config(rig, {"snow.bonds.tensile_strength_Pa": 2e4}, params)
+    assert c["snow"]["bonds"]["tensile_strength_Pa"] == 2e4 == c["snow"]["bonds"]["shear_strength_Pa"]
+    assert c["snow"]["bonds"]["compressive_strength_Pa"] == rig["snow"]["bonds"]["compressive_strength_Pa"]
+    assert c["snow"]["base"]["strength_Pa"] == rig["snow"]["base"]["strength_Pa"]  # the frozen base is not a bond key
+    untied = candidate_config(rig, {"snow.bonds.tensile_strength_Pa": 2e4})
+    assert untied["snow"]["bonds"]["shear_strength_Pa"] == rig["snow"]["bonds"]["shear_strength_Pa"] != 2e4
+    # the search state keeps the tie (one dimension) and the preset gets both keys
+    from tiresnow.calibration.parameters import Parameter, expand
+    d = params[0].to_dict()
+    assert Parameter(**d).keys == ("snow.bonds.tensile_strength_Pa", "snow.bonds.shear_strength_Pa")
+    assert expand([d], {"snow.bonds.tensile_strength_Pa": 7.0}) == {
+        "snow.bonds.tensile_strength_Pa": 7.0, "snow.bonds.shear_strength_Pa": 7.0}
+    assert shares_bed(cfg)  # both are bond keys: one bed re-bonded for every candidate
+    assert not shares_bed(load_config(overrides={"calibration": {"parameters": [
+        dict(STRENGTH, high=1.0, low=0.1, tied=["snow.friction"])]}}))  # a grain key re-packs
+
+
+@pytest.mark.parametrize("tied, low, high, path", [
+    (["snow.bonds.shear_strength"], 5e3, 2e5, "calibration.parameters[0].tied[0]"),        # not a key
+    (["snow.bonds.tensile_strength_Pa"], 5e3, 2e5, "calibration.parameters[0].tied[0]"),   # itself again
+    (["snow.bonds.shear_strength_Pa", "snow.rolling_model"], 5e3, 2e5, "calibration.parameters[0].tied[1]"),
+    (["snow.friction"], 5e3, 2e5, "calibration.parameters[0].low"),  # the tied key's schema (friction <= 2) refuses
+])
+def test_a_bad_tie_is_one_line_naming_it(tied, low, high, path):
+    with pytest.raises(ConfigError) as err:
+        check_fidelity(load_config(overrides={"calibration": {"parameters": [dict(STRENGTH, low=low, high=high,
+                                                                                   tied=tied)]}}))
+    assert err.value.path == path and "\n" not in str(err.value)

@@ -29,7 +29,7 @@ import numpy as np
 
 from ..dem import HealthError
 from ..dem.packing import PackingError
-from .parameters import parameters_from_config, rebond_only, with_values
+from .parameters import expand, parameters_from_config, rebond_only, with_values
 from .search import misfit, residuals
 from .targets import PlateTarget, target_from_config
 
@@ -106,17 +106,18 @@ def failed_evaluation(values, err) -> dict:
 CANDIDATE_FAILURES = (HealthError, PackingError)
 
 
-def candidate_config(rig_cfg, values) -> dict:
-    return with_values(rig_cfg, values)
+def candidate_config(rig_cfg, values, params=()) -> dict:
+    """``rig_cfg`` with the candidate's ``values`` set, and each parameter's tied keys with them."""
+    return with_values(rig_cfg, expand(params, values))
 
 
-def run_evaluation(rig_cfg, target, values, out_dir, density_weight, shared_bed=None, log=print) -> dict:
+def run_evaluation(rig_cfg, target, values, out_dir, density_weight, shared_bed=None, log=print, params=()) -> dict:
     """One evaluation end to end: the candidate's bed (re-bonded ``shared_bed``, or packed), its
-    plate runs, its record (:func:`evaluation`)."""
+    plate runs, its record (:func:`evaluation`); ``params`` (``calibration.parameters``) ties keys."""
     from tiresnow.rigs import make_plate_bed
 
     t0 = time.perf_counter()
-    cfg = candidate_config(rig_cfg, values)
+    cfg = candidate_config(rig_cfg, values, params)
     try:
         bed = rebond(shared_bed, cfg) if shared_bed is not None else make_plate_bed(cfg)
         response = evaluate_plates(cfg, target, bed, out_dir, log=log)

@@ -2,7 +2,9 @@
 
 ``calibration.parameters`` is a short list of ``{key, low, high, scale}``: ``key`` a dotted config
 path to a number under ``snow.`` (e.g. ``snow.bonds.young_modulus_Pa``), searched in
-``[low, high]`` on a ``log`` or ``linear`` scale; every other key stays as configured.
+``[low, high]`` on a ``log`` or ``linear`` scale; every other key stays as configured. ``tied``
+(optional) lists more keys that move with it, set to the same value (e.g. a bond's shear strength
+with its tensile strength): one search dimension, several config keys (:func:`expand`).
 
 :func:`check_calibration` refuses, in one line naming the key, a path that is not a number in the
 config, bounds out of order, a bound the key's own schema range (or a cross-key rule) refuses, and
@@ -16,7 +18,7 @@ import copy
 import math
 from dataclasses import dataclass
 
-__all__ = ["Parameter", "parameters_from_config", "get_key", "with_values", "check_calibration",
+__all__ = ["Parameter", "parameters_from_config", "get_key", "with_values", "expand", "check_calibration",
            "REBOND_KEYS", "rebond_only"]
 
 # keys that change only the bonds glued onto a settled bed (or the necks sintered during a run):
@@ -37,6 +39,15 @@ class Parameter:
     low: float
     high: float
     scale: str = "log"
+    tied: tuple = ()  # keys set to the same value as ``key``
+
+    def __post_init__(self):
+        object.__setattr__(self, "tied", tuple(self.tied))
+
+    @property
+    def keys(self) -> tuple:
+        """Every config key this parameter sets: ``key``, then the tied ones."""
+        return (self.key, *self.tied)
 
     @property
     def log(self) -> bool:
@@ -58,11 +69,24 @@ class Parameter:
         return math.log(value) if self.log else float(value)
 
     def to_dict(self) -> dict:
-        return {"key": self.key, "low": self.low, "high": self.high, "scale": self.scale}
+        out = {"key": self.key, "low": self.low, "high": self.high, "scale": self.scale}
+        return out | ({"tied": list(self.tied)} if self.tied else {})
 
 
 def parameters_from_config(cal) -> list[Parameter]:
-    return [Parameter(p["key"], float(p["low"]), float(p["high"]), p.get("scale", "log")) for p in cal["parameters"]]
+    return [Parameter(p["key"], float(p["low"]), float(p["high"]), p.get("scale", "log"), tuple(p.get("tied", ())))
+            for p in cal["parameters"]]
+
+
+def expand(params, values: dict) -> dict:
+    """``values`` (one per parameter, by its ``key``) with every tied key set to its parameter's
+    value; ``params``: :class:`Parameter` objects or their dicts."""
+    out = dict(values)
+    for p in params:
+        p = p if isinstance(p, Parameter) else Parameter(**p)
+        if p.key in values:
+            out.update({k: values[p.key] for k in p.tied})
+    return out
 
 
 def get_key(cfg, key):
@@ -103,7 +127,7 @@ def _key_schema(schema, key):
 
 def rebond_only(params) -> bool:
     """Whether every parameter only re-bonds a settled bed (see ``REBOND_KEYS``)."""
-    return all(p.key in REBOND_KEYS for p in params)
+    return all(k in REBOND_KEYS for p in params for k in p.keys)
 
 
 def check_calibration(cfg, check_study, schema=None) -> None:
@@ -119,38 +143,42 @@ def check_calibration(cfg, check_study, schema=None) -> None:
     if not params:
         raise ConfigError("calibration.parameters: at least one parameter must move", "calibration.parameters")
     seen = set()
+    schema = load_schema() if schema is None else schema
     for i, p in enumerate(params):
+        for j, key in enumerate(p.keys):
+            where = f"calibration.parameters[{i}]"
+            field = f"{where}.tied[{j - 1}]" if j else f"{where}.key"
+            if key in seen:
+                raise ConfigError(f"{field} = {key!r} is listed twice", field)
+            seen.add(key)
+            if not key.startswith("snow."):
+                raise ConfigError(f"{field} = {key!r}: only snow micro-parameters (keys under snow.) move", field)
+            try:
+                value = get_key(cfg, key)
+            except KeyError:
+                raise ConfigError(f"{field} = {key!r} is not a key of the config", field) from None
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ConfigError(f"{field} = {key!r} is not a number (got {value!r})", field)
+            if key == "snow.particle_radius_m":
+                raise ConfigError(f"{field}: snow.particle_radius_m is the resolution, not a property of the snow",
+                                  field)
         where = f"calibration.parameters[{i}]"
-        if p.key in seen:
-            raise ConfigError(f"{where}.key = {p.key!r} is listed twice", f"{where}.key")
-        seen.add(p.key)
-        if not p.key.startswith("snow."):
-            raise ConfigError(f"{where}.key = {p.key!r}: only snow micro-parameters (keys under snow.) move",
-                              f"{where}.key")
-        try:
-            value = get_key(cfg, p.key)
-        except KeyError:
-            raise ConfigError(f"{where}.key = {p.key!r} is not a key of the config", f"{where}.key") from None
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"{where}.key = {p.key!r} is not a number (got {value!r})", f"{where}.key")
-        if p.key == "snow.particle_radius_m":
-            raise ConfigError(f"{where}.key: snow.particle_radius_m is the resolution, not a property of the snow",
-                              f"{where}.key")
         if not p.low < p.high:
             raise ConfigError(f"{where}: low = {p.low:g} must be below high = {p.high:g}", f"{where}.low")
         if p.log and p.low <= 0:
             raise ConfigError(f"{where}.low = {p.low:g}: a log scale needs low > 0 (or scale: linear)", f"{where}.low")
-        schema = load_schema() if schema is None else schema
-        sub = _key_schema(schema, p.key)
         for side, bound in (("low", p.low), ("high", p.high)):
-            trial = with_values({k: v for k, v in cfg.items() if k != "calibration"}, {p.key: bound})
-            errors = sorted(Draft202012Validator(sub).iter_errors(float(bound)), key=_error_order) if sub else []
+            trial = with_values({k: v for k, v in cfg.items() if k != "calibration"}, {k: bound for k in p.keys})
             try:
-                if errors:
-                    raise ConfigError(f"{p.key} = {bound:g} is out of range; allowed: {_range(sub)}", p.key)
+                for key in p.keys:
+                    sub = _key_schema(schema, key)
+                    errors = sorted(Draft202012Validator(sub).iter_errors(float(bound)), key=_error_order) if sub else []
+                    if errors:
+                        raise ConfigError(f"{key} = {bound:g} is out of range; allowed: {_range(sub)}", key)
                 check_study(trial)
             except ConfigError as err:
-                raise ConfigError(f"{where}.{side} = {bound:g} is not a valid {p.key}: {err}", f"{where}.{side}") from None
+                what = " / ".join(p.keys)
+                raise ConfigError(f"{where}.{side} = {bound:g} is not a valid {what}: {err}", f"{where}.{side}") from None
     from .targets import target_from_config
 
     if cal["target"]["source"] == "points":

@@ -15,7 +15,7 @@ import numpy as np
 import yaml
 
 from .interval import local_fit
-from .parameters import with_values
+from .parameters import expand, with_values
 from .search import best
 
 __all__ = ["fit_summary", "preset_text", "report_text", "plot_fit"]
@@ -42,7 +42,8 @@ def fit_summary(state, target, confidence=0.95) -> dict:
 
 
 def preset_text(rig_cfg, summary, name, calibration, report_path=None) -> str:
-    snow = with_values({"snow": copy.deepcopy(rig_cfg["snow"])}, summary["best"]["values"])["snow"]
+    values = expand(summary["parameters"], summary["best"]["values"])
+    snow = with_values({"snow": copy.deepcopy(rig_cfg["snow"])}, values)["snow"]
     t = summary["target"]
     report = report_path or f"results/<run>/snow_calibration/{calibration['name']}/fit_report.md"
     lines = [
@@ -59,7 +60,8 @@ def preset_text(rig_cfg, summary, name, calibration, report_path=None) -> str:
         v = summary["best"]["values"][p["key"]]
         iv = fit.get("parameters", {}).get(p["key"], {}).get("interval") if "parameters" in fit else None
         ci = f", {100 * fit['confidence']:.0f} % interval {iv[0]:.4g}-{iv[1]:.4g}" if iv else ""
-        lines.append(f"#   {p['key']} = {v:.4g} (searched {p['low']:g}-{p['high']:g}{ci})")
+        tied = f"; {', '.join(p['tied'])} tied to it" if p.get("tied") else ""
+        lines.append(f"#   {p['key']} = {v:.4g} (searched {p['low']:g}-{p['high']:g}{ci}{tied})")
     lines.append("# The whole snow section as calibrated (grain size included: the fit holds at this resolution).")
     body = yaml.safe_dump({"run": name, "snow": snow}, sort_keys=False, default_flow_style=False)
     return "\n".join(lines) + "\n" + body

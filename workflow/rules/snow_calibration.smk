@@ -76,7 +76,7 @@ rule calibration_evaluate:
         runtime=RES["plate_runtime_min"],
     params:
         cfg=CAL_RIG,
-        calibration={k: CAL[k] for k in ("target", "density_weight")},
+        calibration={k: CAL[k] for k in ("target", "density_weight", "parameters")},
     conda:
         ENV
     script:
