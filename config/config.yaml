@@ -171,6 +171,7 @@ calibration:                      # fit the snow to measured plate data: snakema
     - {key: snow.bonds.young_modulus_Pa, low: 3.0e+5, high: 5.0e+6, scale: log}
     - {key: snow.pressure_sintering.pressure_Pa, low: 2.5e+5, high: 3.0e+6, scale: log}
   density_weight: 1.0             # bulk density's log error in the misfit beside the plates' (0: report only)
+  max_settlement_fraction: 0.1    # a candidate's bed standing lower than (1 - this) x target depth (collapsed while packed) fails
   bed_length_m: 0.6               # the calibration bed (paper's 1.0 m: 2.5x the grains per run)
   bed_width_m: 0.6
   plate_symmetry: none            # none | quarter

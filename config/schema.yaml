@@ -958,6 +958,12 @@ properties:
         minimum: 0.0
         maximum: 10.0
         default: 1.0
+      max_settlement_fraction:
+        description: "A candidate's packed bed may stand at most this fraction of calibration.target.depth_m below that depth (its mean surface); a skeleton that collapsed further under its own weight is a failed evaluation [-]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+        default: 0.1
       bed_length_m:
         description: "Calibration plate bed length [m] (smaller than the paper's 1.0 m to keep evaluations cheap; the domain's effect is measured in docs/calibration.md)."
         type: number

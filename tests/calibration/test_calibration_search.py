@@ -227,3 +227,35 @@ def test_a_bed_that_does_not_pack_is_a_failed_evaluation_not_a_failed_job(monkey
     assert rec["failed"] and rec["misfit"] is None and rec["values"] == v
     assert rec["failure"].startswith("PackingError: pack_bed: the bed did not come to rest within max_settle_time=0.02 s")
     assert rec["wall_time_s"] > 0
+
+
+def test_a_skeleton_that_collapsed_while_packed_is_a_failed_evaluation(monkeypatch, tmp_path):
+    """A bed standing lower than (1 - max_settlement_fraction) x the target depth is refused before
+    any plate runs; one at the depth goes on to the plates."""
+    from types import SimpleNamespace
+
+    import tiresnow.calibration.evaluate as evaluate
+    import tiresnow.rigs
+    from tiresnow.config import load_config
+
+    tgt = target()
+    plates = []
+    monkeypatch.setattr(evaluate, "evaluate_plates", lambda cfg, t, bed, out, log: plates.append(bed) or {
+        "sinkage_m": list(t.sinkage_m), "equilibrium": [True] * len(t), "bonds_broken": [0] * len(t),
+        "bonds_sintered": [0] * len(t), "overlap_ratio_p90": [0.0] * len(t), "wall_time_s": 0.0})
+    rig = evaluate.calibration_rig_config(load_config())
+    v = {p.key: p.low for p in PARAMS}
+    for height, fails in ((0.79 * tgt.depth_m, True), (0.91 * tgt.depth_m, False)):
+        bed = SimpleNamespace(surface_height=height, bulk_density=lambda: 250.0, n_particles=100)
+        monkeypatch.setattr(tiresnow.rigs, "make_plate_bed", lambda cfg: bed)
+        rec = evaluate.run_evaluation(rig, tgt, v, tmp_path, 0.0, log=lambda *_: None, max_settlement_fraction=0.1)
+        assert bool(rec.get("failed")) is fails
+        if fails:
+            assert rec["failure"].startswith(f"PackingError: the packed skeleton stands {height:.3f} m high, 21 % below")
+            assert not plates  # refused before any plate ran
+        else:
+            assert rec["misfit"] == pytest.approx(0.0) and plates == [bed]
+    # without the check (None) the collapsed bed would have gone to the plates
+    bed = SimpleNamespace(surface_height=0.5 * tgt.depth_m, bulk_density=lambda: 250.0, n_particles=100)
+    monkeypatch.setattr(tiresnow.rigs, "make_plate_bed", lambda cfg: bed)
+    assert not evaluate.run_evaluation(rig, tgt, v, tmp_path, 0.0, log=lambda *_: None).get("failed")

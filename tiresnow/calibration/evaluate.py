@@ -12,6 +12,12 @@ parameter only changes the bonds or the sintered necks (``REBOND_KEYS``, with
 (:func:`rebond`): the grains are where a fresh packing with the candidate would put them, the
 bond pairs are the same, only the bond model differs. Otherwise each evaluation packs its own bed.
 
+A candidate whose skeleton collapses under its own weight while it is packed — its bed stands more
+than ``calibration.max_settlement_fraction`` of the target depth below it (mean surface,
+:attr:`~tiresnow.dem.packing.Bed.surface_height`) — is not the measured snow of that depth: its
+plates would sink towards a floor that is nearer than the measured one. It fails like a bed that does
+not pack (:func:`check_settlement`).
+
 A candidate whose snow cannot be tested (its bed does not pack: :class:`~tiresnow.dem.packing.PackingError`;
 a run turns unphysical: :class:`~tiresnow.dem.HealthError`) is a failed evaluation, not a failed
 calibration: its record carries ``failed`` and the reason, and the search counts it as a bad point
@@ -34,7 +40,7 @@ from .search import misfit, residuals
 from .targets import PlateTarget, target_from_config
 
 __all__ = ["calibration_rig_config", "shares_bed", "rebond", "evaluate_plates", "evaluation", "failed_evaluation",
-           "CANDIDATE_FAILURES"]
+           "check_settlement", "CANDIDATE_FAILURES"]
 
 
 def calibration_rig_config(cfg) -> dict:
@@ -111,15 +117,30 @@ def candidate_config(rig_cfg, values, params=()) -> dict:
     return with_values(rig_cfg, expand(params, values))
 
 
-def run_evaluation(rig_cfg, target, values, out_dir, density_weight, shared_bed=None, log=print, params=()) -> dict:
+def check_settlement(bed, depth_m, max_fraction) -> None:
+    """Raise :class:`PackingError` when ``bed`` stands more than ``max_fraction`` x ``depth_m`` below
+    ``depth_m`` (its skeleton collapsed under its own weight while it was packed)."""
+    h = float(bed.surface_height)
+    if h < (1.0 - max_fraction) * depth_m:
+        raise PackingError(f"the packed skeleton stands {h:.3f} m high, {100 * (1 - h / depth_m):.0f} % below the "
+                           f"target depth {depth_m:g} m (calibration.max_settlement_fraction = {max_fraction:g}): "
+                           f"it collapsed under its own weight")
+
+
+def run_evaluation(rig_cfg, target, values, out_dir, density_weight, shared_bed=None, log=print, params=(),
+                   max_settlement_fraction=None) -> dict:
     """One evaluation end to end: the candidate's bed (re-bonded ``shared_bed``, or packed), its
-    plate runs, its record (:func:`evaluation`); ``params`` (``calibration.parameters``) ties keys."""
-    from tiresnow.rigs import make_plate_bed
+    plate runs, its record (:func:`evaluation`); ``params`` (``calibration.parameters``) ties keys;
+    ``max_settlement_fraction`` (None: no check) refuses a bed that settled below the target depth
+    (:func:`check_settlement`)."""
+    from tiresnow import rigs
 
     t0 = time.perf_counter()
     cfg = candidate_config(rig_cfg, values, params)
     try:
-        bed = rebond(shared_bed, cfg) if shared_bed is not None else make_plate_bed(cfg)
+        bed = rebond(shared_bed, cfg) if shared_bed is not None else rigs.make_plate_bed(cfg)
+        if max_settlement_fraction is not None:
+            check_settlement(bed, target.depth_m, max_settlement_fraction)
         response = evaluate_plates(cfg, target, bed, out_dir, log=log)
     except CANDIDATE_FAILURES as err:
         rec = failed_evaluation(values, err)

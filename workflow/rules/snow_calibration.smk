@@ -76,7 +76,7 @@ rule calibration_evaluate:
         runtime=RES["plate_runtime_min"],
     params:
         cfg=CAL_RIG,
-        calibration={k: CAL[k] for k in ("target", "density_weight", "parameters")},
+        calibration={k: CAL[k] for k in ("target", "density_weight", "parameters", "max_settlement_fraction")},
     conda:
         ENV
     script:

@@ -24,7 +24,8 @@ def main(snakemake):
         bed = load_bed(snakemake.input.bed[0]) if snakemake.input.bed else None
         out = Path(snakemake.output.evaluation)
         rec = run_evaluation(cfg, target_from_config(cal), values, out.parent / out.stem, cal["density_weight"],
-                             shared_bed=bed, log=log.info, params=cal["parameters"])
+                             shared_bed=bed, log=log.info, params=cal["parameters"],
+                             max_settlement_fraction=cal["max_settlement_fraction"])
         rec.update(round=int(snakemake.wildcards.cround), k_planned=ask["first_k"] + j)
         if rec.get("failed"):  # a bad point for the search (tiresnow.calibration.search), not a failed job
             log.info("evaluation %d failed: %s, %.0f s", rec["k_planned"], rec["failure"], rec["wall_time_s"])
