@@ -96,6 +96,7 @@ def throughput(b, threads, steps, plate=False, bonded=False):
 LIGGGHTS_IN = """# tiresnow dem_throughput.py bed, at rest
 atom_style granular
 atom_modify map array
+processors * * 1
 boundary f f f
 newton off
 communicate single vel yes
