@@ -70,6 +70,8 @@ PAPER_SINKAGE_M = {3000: 0.0234, 5000: 0.0318}  # the paper's median steady sink
 SCAN_KEYS = (("f", "snow.removed_fraction", 1.0, "{:g}"), ("E_b [MPa]", "snow.bonds.young_modulus_Pa", 1e-6, "{:g}"),
              ("σ_b [MPa]", "snow.bonds.tensile_strength_Pa", 1e-6, "{:g}"),
              ("p_s [MPa]", "snow.pressure_sintering.pressure_Pa", 1e-6, "{:g}"),
+             ("neck E [MPa]", "snow.pressure_sintering.young_modulus_Pa", 1e-6, "{:g}"),
+             ("neck r/r", "snow.pressure_sintering.radius_ratio", 1.0, "{:g}"),
              ("base [MPa]", "snow.base.strength_Pa", 1e-6, "{:g}"))
 
 
@@ -82,10 +84,11 @@ def _get(tree, dotted):
 
 
 def table(path):
-    """Markdown, one row per run of a ``--out`` file: the probe's keys, then every criterion."""
+    """Markdown, one row per run of a ``--out`` file: the probe's keys (``–``: not set, the config's
+    default), then every criterion."""
     rows = [json.loads(line) for line in open(path)]
     head = [c for c, *_ in SCAN_KEYS] + ["bed", "cell", "h0 [mm] (vs paper)", "steady (drift [mm])", "λ",
-                                         "δ/R* p90 / max", "net", "μ_eq", "Rx [N]", "Fz [N]", "bonds broken / sintered",
+                                         "δ/R* p90 / max", "net", "μ_eq", "Rx [N]", "Fz [N]", "Fz balance [N]", "bonds broken / sintered",
                                          "base bonds broken", "ρ before → after [kg/m³] (mass)", "wall [s]"]
     print("| probe | " + " | ".join(head) + " |")
     print("|---|" + "---|" * len(head))
@@ -101,14 +104,16 @@ def table(path):
             vals = [f"{r['sinkage_m'] * 1e3:.1f}{vs}", f"{r['steady']} ({r['sinkage_drift_m'] * 1e3:.1f})",
                     f"{r['rebound_ratio']:.2f}", f"{r['overlap_ratio_p90']:.3f} / {r['overlap_ratio_max']:.2f}",
                     f"{r['net_traction_coefficient']:.3f}", f"{r['mu_eq']:.3f}", f"{r['motion_resistance_N']:.0f}",
-                    f"{r['vertical_force_N']:.0f}", f"{r['bonds_broken']} / {r['bonds_sintered']}",
+                    f"{r['vertical_force_N']:.0f}",
+                    f"{r['vertical_force_balance_N']:.0f}" if "vertical_force_balance_N" in r else "–",
+                    f"{r['bonds_broken']} / {r['bonds_sintered']}",
                     f"{r['base_bonds_broken']} / {r['base_bonds']}",
                     f"{r['track_density_before_kg_m3']:.0f} → {r['track_density_after_kg_m3']:.0f} "
                     f"({r['track_column_mass_retained']:.2f})"]
         else:
             vals = [f"{r['sinkage_m'] * 1e3:.1f}", f"at rest {r['equilibrium']}", "–",
                     f"{r['overlap_ratio_p90']:.3f} / {r['overlap_ratio_max']:.2f}", "–", "–", "–",
-                    f"{r['contact_force_N']:.0f}", f"{r['bonds_broken']} / {r['bonds_sintered']}",
+                    f"{r['contact_force_N']:.0f}", "–", f"{r['bonds_broken']} / {r['bonds_sintered']}",
                     f"{r['base_bonds_broken']} / {r['base_bonds']}",
                     f"{r['density_before_kg_m3']:.0f} → {r['density_under_plate_kg_m3']:.0f} "
                     f"({r['column_mass_retained']:.2f})"]
@@ -178,7 +183,7 @@ def main(argv=None):
             record(s, f"tire {load:.0f} N s={slip:g}", bed, pack_s)
             print(f"{tag}tire Fz={load:.0f} N s={slip:.2f}: h0 {s['sinkage_m'] * 1e3:5.1f} mm  mu_eq {s['mu_eq']:.3f}  "
                   f"lambda {s['rebound_ratio']:.2f}  Rx {s['motion_resistance_N']:.0f} N  Fz_DEM "
-                  f"{s['vertical_force_N']:.0f} N  net {s['net_traction_coefficient']:.3f}  steady {s['steady']} "
+                  f"{s['vertical_force_N']:.0f} N (balance {s['vertical_force_balance_N']:.0f} N)  net {s['net_traction_coefficient']:.3f}  steady {s['steady']} "
                   f"(drift {s['sinkage_drift_m'] * 1e3:+.1f} mm)  density {s['track_density_before_kg_m3']:.0f} -> "
                   f"{s['track_density_after_kg_m3']:.0f} kg/m3 (mass {s['track_column_mass_retained']:.2f})  "
                   f"base bonds broken {s['base_bonds_broken']}  bonds broken {s['bonds_broken']}/"

@@ -224,3 +224,33 @@ def test_pressure_sintering_follows_its_key_and_a_too_stiff_neck_is_refused_nami
     stiff = {**cfg, "snow": {**cfg["snow"], "pressure_sintering": {**ps, "young_modulus_Pa": 1e9}}}
     with pytest.raises(ValueError, match=r"^snow\.pressure_sintering\.young_modulus_Pa = 1e\+09 .* too stiff"):
         build_tire_simulation(stiff, bed, 3000.0, 0.05)
+
+
+def test_the_balance_force_is_the_step_average_of_the_contact_force_where_samples_miss_it(cfg, bed):
+    """``interval_vertical_force``: the tire's vertical momentum balance (load, damper, inertia from
+    the sampled height and velocity) gives the contact force averaged over every step of a probe
+    interval. Checked against that average summed step by step (trapezoid of the per-step force:
+    the velocity-Verlet impulse) over intervals of the drop and of the drive, where the tire moves:
+    a wrong sign of the damper or inertia term, or a wrong load ramp, is off by 1-30 % of the load
+    here, far more than the integrator's O(dt) gap allowed."""
+    from tiresnow.rigs.tire import interval_vertical_force
+
+    sim, tire, share = build_tire_simulation(cfg, bed, 3000.0, 0.1)
+    surface, (r, _) = bed.surface_height, tire_geometry(cfg)
+    rows = []
+
+    def every_step(s):
+        b = s.body(tire)
+        rows.append((s.time, surface - (b.position[2] - r), b.velocity[2], share * b.contact_force[2]))
+
+    sim.add_observer(every_step, every=1)
+    sim.run(0.14)  # the drop (the load ramped on over 0.02 s, the tire falling then settling) and 20 ms of drive
+    t, h, v, fc = map(np.array, zip(*rows))
+    stride = int(round(0.004 / sim.dt))  # 4 ms probe intervals
+    k = np.arange(0, len(t), stride)
+    bal = interval_vertical_force(cfg, 3000.0, {"time_s": t[k], "sinkage_m": h[k], "vertical_velocity_m_s": v[k]})
+    step_avg = np.array([np.mean(0.5 * (fc[a:b] + fc[a + 1:b + 1])) for a, b in zip(k[:-1], k[1:])])
+    moving = np.abs(bal[1:] - 3000.0 * np.clip(0.5 * (t[k][1:] + t[k][:-1]) / 0.02, 0, 1)) > 30.0
+    assert moving.sum() >= 3  # the damper / inertia terms matter in some intervals
+    assert np.all(np.abs(bal[1:] - step_avg) < 0.005 * 3000.0), np.abs(bal[1:] - step_avg).max()
+    assert np.isnan(bal[0])

@@ -182,6 +182,7 @@ def _quantities(cfg, bed, sim, tire, share):
         "x_m": lambda s: s.body(tire).position[0],
         "sinkage_m": lambda s: surface - low(s),
         "vertical_force_N": lambda s: share * s.body(tire).contact_force[2],
+        "vertical_velocity_m_s": lambda s: s.body(tire).velocity[2],
         "longitudinal_force_N": lambda s: share * s.body(tire).contact_force[0],
         "motion_resistance_N": lambda s: -share * s.body(tire).normal_force[0],
         "traction_N": lambda s: share * s.body(tire).tangential_force[0],
@@ -346,6 +347,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     sim.run_steps(int(round(duration / sim.dt)) - sim.step_count)  # = sim.run(duration) from t = 0
 
     cols = probe.columns()
+    cols["vertical_force_interval_N"] = interval_vertical_force(cfg, load_N, cols)
     fz = np.where(cols["vertical_force_N"] != 0.0, cols["vertical_force_N"], np.nan)
     cols["mu_eq"] = cols["traction_N"] / fz
     cols["gross_thrust_coefficient"] = cols["mu_eq"]
@@ -372,6 +374,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
                "steady_start_s": float(t_s) if steady else float("nan"),
                "sinkage_drift_m": window_drift(cols["time_s"], cols["sinkage_m"], t_w),
                "sinkage_drift_tolerance_m": float(tol)}
+    summary["vertical_force_balance_N"] = window_vertical_force(cfg, load_N, cols, t_w)
     for key, col in (("sinkage_m", "sinkage_m"), ("vertical_force_N", "vertical_force_N"),
                      ("motion_resistance_N", "motion_resistance_N"), ("traction_N", "traction_N"),
                      ("longitudinal_force_N", "longitudinal_force_N"), ("torque_Nm", "torque_Nm"),
@@ -425,6 +428,50 @@ def _wall_z(sim):
     sim.plane_load(0)  # makes the wall loads current (and the spheres' forces)
     return float(sim.wall_loads[: sim.wall_loads.shape[0] - len(sim.bodies), 2].sum()
                  + sim.forces[sim.fixed, 2].sum())
+
+
+def _load_at(cfg, load_N, t):
+    """The dead load [N] applied at time(s) ``t``: ramped on linearly over the drop's first fifth."""
+    ramp = 0.2 * cfg["tire_test"]["drop_time_s"]
+    return load_N * np.clip(np.asarray(t, float) / ramp, 0.0, 1.0)
+
+
+def interval_vertical_force(cfg, load_N, cols):
+    """The time-averaged vertical contact force [N] over each probe interval (t_k-1, t_k], from the
+    tire's vertical momentum balance m dv/dt = Fc - L(t) - c v (z up):
+
+        mean Fc = mean L + c (z_k - z_k-1) / dt + m (v_k - v_k-1) / dt,   z = -sinkage + const
+
+    with the whole tire's mass ``tire_mass_kg`` and damper ``damping_N_s_m`` (a half tire's halves
+    and its load's half scale together). ``vertical_force_N`` is the contact force *at* each sample
+    instant; on a bed whose stiff grains load the tread in short spikes, a few dozen instants can
+    miss the spikes and read low, while this average counts every step's impulse. NaN at the first
+    sample."""
+    t = cfg["tire_test"]
+    time = np.asarray(cols["time_s"], float)
+    out = np.full(len(time), np.nan)
+    if len(time) < 2:
+        return out
+    dt = np.diff(time)
+    mid = 0.5 * (time[1:] + time[:-1])  # the load is linear in t inside an interval (ramp, then flat)
+    dz = -np.diff(np.asarray(cols["sinkage_m"], float))
+    dv = np.diff(np.asarray(cols["vertical_velocity_m_s"], float))
+    out[1:] = _load_at(cfg, load_N, mid) + t["damping_N_s_m"] * dz / dt + t["tire_mass_kg"] * dv / dt
+    return out
+
+
+def window_vertical_force(cfg, load_N, cols, t_w):
+    """The time-averaged vertical contact force [N] over the window [t_w, t_end] by the momentum
+    balance (:func:`interval_vertical_force`'s telescoped sum: only the window's end states enter)."""
+    t = cfg["tire_test"]
+    time = np.asarray(cols["time_s"], float)
+    k = int(np.searchsorted(time, t_w - 1e-12))
+    if len(time) - k < 2:
+        return float("nan")
+    span = time[-1] - time[k]
+    z, v = -np.asarray(cols["sinkage_m"], float), np.asarray(cols["vertical_velocity_m_s"], float)
+    load = float(np.mean(_load_at(cfg, load_N, np.linspace(time[k], time[-1], 101))))
+    return float(load + t["damping_N_s_m"] * (z[-1] - z[k]) / span + t["tire_mass_kg"] * (v[-1] - v[k]) / span)
 
 
 def _std_name(key):
