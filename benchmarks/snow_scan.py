@@ -17,12 +17,14 @@ for docs/data/compacting_scan.jsonl); ``--table FILE`` prints such a file as the
 table of docs/calibration.md section 9 (one row per run) and exits. ``--bed-dir DIR`` keeps each packed
 bed in DIR under the hash of the config without ``snow.base`` and ``snow.pressure_sintering`` (the base
 is added and sintering enabled when a run is built, not while packing, so probes that differ only in
-those share one bed) and reuses it.
+those share one bed) and reuses it. ``--runs-dir DIR`` keeps each run's outputs (time series, summary,
+recording) in ``DIR/<label>_<cell>`` instead of a temporary directory.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import copy
 import json
 import sys
@@ -67,7 +69,7 @@ def parse_pair(text):
 
 
 PAPER_SINKAGE_M = {3000: 0.0234, 5000: 0.0318}  # the paper's median steady sinkage at 5 % slip
-SCAN_KEYS = (("f", "snow.removed_fraction", 1.0, "{:g}"), ("E_b [MPa]", "snow.bonds.young_modulus_Pa", 1e-6, "{:g}"),
+SCAN_KEYS = (("E [MPa]", "snow.young_modulus_Pa", 1e-6, "{:g}"), ("f", "snow.removed_fraction", 1.0, "{:g}"), ("E_b [MPa]", "snow.bonds.young_modulus_Pa", 1e-6, "{:g}"),
              ("σ_b [MPa]", "snow.bonds.tensile_strength_Pa", 1e-6, "{:g}"),
              ("p_s [MPa]", "snow.pressure_sintering.pressure_Pa", 1e-6, "{:g}"),
              ("neck E [MPa]", "snow.pressure_sintering.young_modulus_Pa", 1e-6, "{:g}"),
@@ -148,6 +150,8 @@ def main(argv=None):
     ap.add_argument("--out", metavar="FILE", help="append one JSON line per run (whole summary) to FILE")
     ap.add_argument("--bed-dir", metavar="DIR", help="keep and reuse packed beds here (keyed by the config less snow.base, snow.pressure_sintering)")
     ap.add_argument("--table", metavar="FILE", help="print the scan table of an --out FILE and exit")
+    ap.add_argument("--runs-dir", metavar="DIR", help="keep each run's outputs (timeseries.csv, summary.json, ...) "
+                    "in DIR/<label>_<cell> instead of discarding them")
     args = ap.parse_args(argv)
     if args.table:
         return table(args.table)
@@ -166,6 +170,13 @@ def main(argv=None):
     numba.set_num_threads(1)
     tag = f"{args.label} " if args.label else ""
 
+    def run_dir(name):
+        if not args.runs_dir:
+            return tempfile.TemporaryDirectory()
+        path = Path(args.runs_dir) / f"{args.label or 'run'}_{name}"
+        path.mkdir(parents=True, exist_ok=True)
+        return contextlib.nullcontext(str(path))
+
     def record(summary, cell, bed, pack_s):
         if args.out:
             row = dict(summary, cell=cell, label=args.label, overrides=overrides, bed_grains=int(len(bed.radii)),
@@ -178,7 +189,7 @@ def main(argv=None):
         pack_s = time.perf_counter() - t0
         print(f"{tag}tire bed: {len(bed.radii)} grains, {len(bed.bond_pairs)} bonds [{pack_s:.0f} s]", flush=True)
         for load, slip in args.tire:
-            with tempfile.TemporaryDirectory() as d:
+            with run_dir(f"tire{args.repeat}_{load:.0f}N_s{slip:g}") as d:
                 s = run_tire_test(cfg, bed, load, slip, args.repeat, d, progress=False)
             record(s, f"tire {load:.0f} N s={slip:g}", bed, pack_s)
             print(f"{tag}tire Fz={load:.0f} N s={slip:.2f}: h0 {s['sinkage_m'] * 1e3:5.1f} mm  mu_eq {s['mu_eq']:.3f}  "
@@ -197,7 +208,7 @@ def main(argv=None):
         print(f"{tag}plate bed {bed.size[0]:g} x {bed.size[1]:g} x {bed.height:.3f} m: {len(bed.radii)} grains "
               f"[{pack_s:.0f} s]", flush=True)
         for radius, load in args.plate:
-            with tempfile.TemporaryDirectory() as d:
+            with run_dir(f"plate_r{radius:g}_{load:.0f}N") as d:
                 s = run_plate_test(cfg, bed, radius, load, d, progress=False)
             record(s, f"plate r={radius:g} m {load:.0f} N", bed, pack_s)
             print(f"{tag}plate r={radius:.2f} m F={load:.0f} N: z {s['sinkage_m'] * 1e3:5.1f} mm  at rest "

@@ -70,16 +70,18 @@ def main(argv=None):
 
     def every_step(s):
         b = s.body(tire)
-        rows.append((s.time, share * b.contact_force[2], surface - (b.position[2] - r), b.velocity[2]))
+        rows.append((s.time, share * b.contact_force[2], surface - (b.position[2] - r), b.velocity[2],
+                     share * b.tangential_force[0], -share * b.normal_force[0]))
 
     sim.add_observer(every_step, every=1)
     duration = t_cfg["drop_time_s"] + RAMP_S + t_cfg["travel_m"] / t_cfg["speed_m_s"]
     wall = time.perf_counter()
     sim.run_steps(int(round(duration / sim.dt)))
     wall = time.perf_counter() - wall
-    t, fc, h, v = map(np.asarray, zip(*rows))
+    t, fc, h, v, tr, rx = map(np.asarray, zip(*rows))
     if args.save:
-        np.savez(args.save, time_s=t, vertical_force_N=fc, sinkage_m=h, vertical_velocity_m_s=v, dt_s=sim.dt)
+        np.savez(args.save, time_s=t, vertical_force_N=fc, sinkage_m=h, vertical_velocity_m_s=v, traction_N=tr,
+                 motion_resistance_N=rx, dt_s=sim.dt)
     k_step = np.arange(1, len(t) + 1)  # the step each row ends
     probe_every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
     ps = cfg["snow"]["pressure_sintering"]
@@ -110,12 +112,20 @@ def main(argv=None):
           f"{float(np.mean((fc[w] - fc[w].mean()) ** 3) / fc[w].std() ** 3):+.2f}, "
           f"p1 / p50 / p99 {np.percentile(fc[w], 1):.0f} / {np.percentile(fc[w], 50):.0f} / "
           f"{np.percentile(fc[w], 99):.0f} N")
+    for name, x in (("traction", tr), ("motion resistance", rx)):
+        avg = float(np.mean(0.5 * (x[lo:-1] + x[lo + 1:])))
+        print(f"  {name}: step average {avg:.1f} N, probe samples {x[grid].mean():.1f} N "
+              f"({100 * (x[grid].mean() / avg - 1):+.2f} %)")
+    print(f"  mu_eq = traction / Fz: step averages {np.mean(tr[w]) / np.mean(fc[w]):.4f}, probe samples "
+          f"{tr[grid].mean() / fc[grid].mean():.4f}; Rx / Fz: {np.mean(rx[w]) / np.mean(fc[w]):.4f}, "
+          f"{rx[grid].mean() / fc[grid].mean():.4f}")
     if sinter_every:
         ph = (k_step[w] % sinter_every) / sinter_every
         bins = np.minimum((ph * 10).astype(int), 9)
-        means = [float(np.mean(fc[w][bins == b])) for b in range(10)]
-        print(f"  force by phase of the {ps['interval_s'] * 1e3:g} ms sintering cycle (0 = the search step, "
-              f"the probe's when the intervals agree), tenths: " + " ".join(f"{m:.0f}" for m in means))
+        for name, x in (("Fz", fc), ("traction", tr), ("Rx", rx)):
+            means = [float(np.mean(x[w][bins == b])) for b in range(10)]
+            print(f"  {name} by phase of the {ps['interval_s'] * 1e3:g} ms sintering cycle (0 = the search step, "
+                  f"the probe's when the intervals agree), tenths: " + " ".join(f"{m:.0f}" for m in means))
 
 
 if __name__ == "__main__":

@@ -254,3 +254,34 @@ def test_the_balance_force_is_the_step_average_of_the_contact_force_where_sample
     assert moving.sum() >= 3  # the damper / inertia terms matter in some intervals
     assert np.all(np.abs(bal[1:] - step_avg) < 0.005 * 3000.0), np.abs(bal[1:] - step_avg).max()
     assert np.isnan(bal[0])
+
+
+def test_the_force_columns_average_the_interval_since_the_last_sample(cfg, bed):
+    """The rig's force columns (``_quantities``) are the means of ``FORCE_SUBSAMPLES`` evenly spaced
+    steps of the interval (previous sample, this one], not the value at the sample's instant:
+    checked against the loads recorded at every step, for every column, over a drive with pressure
+    sintering searching on the probe's own interval (the phase lock the averaging removes); the
+    steps averaged spread over the interval; and Fx = traction - Rx still holds per sample."""
+    from tiresnow.rigs.tire import FORCE_SUBSAMPLES, IntervalForces, _quantities
+
+    sim, tire, share = build_tire_simulation(cfg, bed, 3000.0, 0.1)
+    quantities, _ = _quantities(cfg, bed, sim, tire, share)
+    avg, sub = next((o[0], o[1]) for o in sim._observers if isinstance(o[0], IntervalForces))
+    every = int(round(cfg["dem"]["output_interval_s"] / sim.dt))
+    assert sub == max(1, every // FORCE_SUBSAMPLES) and every // sub >= min(every, FORCE_SUBSAMPLES)
+    steps, samples = [], []
+    sim.add_observer(lambda s: steps.append(avg.loads(s)), every=1)
+    names = ("vertical_force_N", "longitudinal_force_N", "motion_resistance_N", "traction_N", "torque_Nm")
+    assert every == int(round(cfg["snow"]["pressure_sintering"]["interval_s"] / sim.dt))  # the phase-locked case
+    sim.add_observer(lambda s: samples.append((len(steps), [quantities[n](s) for n in names])), every=every)
+    sim.run(0.13)
+    steps = np.array(steps)  # row i: the loads at step i + 1
+    prev = 0
+    for n_steps, row in samples:
+        counted = [i for i in range(prev, n_steps) if (i + 1) % sub == 0]
+        assert len(counted) >= min(every, FORCE_SUBSAMPLES)
+        want = steps[counted].mean(axis=0)
+        assert np.allclose(row, want, rtol=1e-12, atol=1e-9), (n_steps, row, want)
+        assert row[1] == pytest.approx(row[3] - row[2], abs=1e-6)
+        prev = n_steps
+    assert len(samples) > 20 and not np.allclose([r for _, r in samples], [steps[k - 1] for k, _ in samples])

@@ -20,7 +20,11 @@ gross thrust coefficient traction / Fz (``gross_thrust_coefficient``; also ``mu_
 study has used for the paper's "equivalent friction coefficient"; on a rigid floor at full sliding it
 equals the tire–floor friction coefficient), net traction (drawbar-pull) coefficient Fx / Fz =
 (traction - Rx) / Fz (``net_traction_coefficient``: what a road friction coefficient measures) and
-motion resistance coefficient Rx / Fz (``motion_resistance_coefficient``). ``support_force_N`` is the
+motion resistance coefficient Rx / Fz (``motion_resistance_coefficient``). Every force and torque
+column is the mean over ten evenly spaced steps since the previous sample (:class:`IntervalForces`),
+not the value at the sample's instant, which falls on one fixed phase of the pressure-sintering cycle;
+``vertical_force_balance_N`` is the window's mean vertical force from the tire's momentum balance
+(:func:`window_vertical_force`), an independent check of ``vertical_force_N``. ``support_force_N`` is the
 load the bed passes to its walls (sum of the wall reactions minus the bed's weight): in steady state
 it equals the vertical force through Newton's third law, an independent check of it.
 Sinkage h0 = undisturbed surface - lowest point of the tire. λ = h1 / h0 is read at the end of
@@ -85,6 +89,7 @@ from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, s
                    tire_symmetric)
 
 HALF = 2.0  # the simulated half tire carries Fz / 2
+FORCE_SUBSAMPLES = 10  # the force columns: mean of this many evenly spaced steps per probe interval
 RAMP_S = 0.02
 
 
@@ -157,6 +162,46 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
     return sim, tire, share
 
 
+class IntervalForces:
+    """The tire's contact loads averaged over the interval since the previous probe sample: Fz, Fx,
+    Rx, traction (whole tire, the rig's signs) and the driving torque. An observer, called
+    ``FORCE_SUBSAMPLES`` times per probe interval in the rig (every step would cost 13-16 % more
+    per step on the tests' small bed, measured; 10 phases of a smooth cycle average it to well
+    under 0.1 %); :meth:`mean` at a probe step returns the mean of its calls since the previous
+    sample (previous sample, this one] and starts the next interval (the same values for every
+    column read at that step).
+
+    Why not the loads at the sample's instant: the tire's forces swing with the pressure-sintering
+    search (a new set of necks every ``snow.pressure_sintering.interval_s``), and with that interval
+    equal to the probe's (both 2 ms by default) every sample falls on the same phase of the swing.
+    On the compacting snow at 5 kN (docs/calibration.md section 9, ``benchmarks/tire_force_sampling.py``)
+    the instants read Fz 2.6 %, traction 6.8 % and Rx 5.2 % below the step averages."""
+
+    def __init__(self, tire, share):
+        self.tire, self.share = tire, float(share)
+        self.sums = np.zeros(5)
+        self.steps = 0
+        self._at, self._mean = None, None
+
+    def loads(self, sim):
+        """The loads at this step: Fz, Fx, Rx, traction [N], torque [N m]."""
+        b = sim.body(self.tire)
+        return self.share * np.array([b.contact_force[2], b.contact_force[0], -b.normal_force[0],
+                                      b.tangential_force[0], -b.contact_torque[1]])
+
+    def __call__(self, sim):
+        self.sums += self.loads(sim)
+        self.steps += 1
+
+    def mean(self, sim):
+        if self._at != sim.step_count:
+            self._at = sim.step_count
+            self._mean = self.sums / self.steps if self.steps else self.loads(sim)
+            self.sums = np.zeros(5)
+            self.steps = 0
+        return self._mean
+
+
 def _quantities(cfg, bed, sim, tire, share):
     """The probe's columns {name: f(sim)} and the tire's lowest point f(sim) [m]."""
     t = cfg["tire_test"]
@@ -178,15 +223,18 @@ def _quantities(cfg, bed, sim, tire, share):
             return float("nan")
         return min(max(rut - low(s), 0.0), h0)
 
+    avg = IntervalForces(tire, share)
+    probe_every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))  # attach_probe's interval
+    sim.add_observer(avg, every=max(1, probe_every // FORCE_SUBSAMPLES))  # before the probe: counts its step too
     quantities = {
         "x_m": lambda s: s.body(tire).position[0],
         "sinkage_m": lambda s: surface - low(s),
-        "vertical_force_N": lambda s: share * s.body(tire).contact_force[2],
+        "vertical_force_N": lambda s: avg.mean(s)[0],
         "vertical_velocity_m_s": lambda s: s.body(tire).velocity[2],
-        "longitudinal_force_N": lambda s: share * s.body(tire).contact_force[0],
-        "motion_resistance_N": lambda s: -share * s.body(tire).normal_force[0],
-        "traction_N": lambda s: share * s.body(tire).tangential_force[0],
-        "torque_Nm": lambda s: -share * s.body(tire).contact_torque[1],
+        "longitudinal_force_N": lambda s: avg.mean(s)[1],
+        "motion_resistance_N": lambda s: avg.mean(s)[2],
+        "traction_N": lambda s: avg.mean(s)[3],
+        "torque_Nm": lambda s: avg.mean(s)[4],
         "h1_m": h1,
         "support_force_N": lambda s: share * (-_wall_z(s) - weight),
     }
@@ -443,10 +491,9 @@ def interval_vertical_force(cfg, load_N, cols):
         mean Fc = mean L + c (z_k - z_k-1) / dt + m (v_k - v_k-1) / dt,   z = -sinkage + const
 
     with the whole tire's mass ``tire_mass_kg`` and damper ``damping_N_s_m`` (a half tire's halves
-    and its load's half scale together). ``vertical_force_N`` is the contact force *at* each sample
-    instant; on a bed whose stiff grains load the tread in short spikes, a few dozen instants can
-    miss the spikes and read low, while this average counts every step's impulse. NaN at the first
-    sample."""
+    and its load's half scale together): an estimate of ``vertical_force_N`` (the contact force
+    averaged over the interval's steps, :class:`IntervalForces`) that shares nothing with it but the
+    dynamics, so the two agreeing checks the force reduction. NaN at the first sample."""
     t = cfg["tire_test"]
     time = np.asarray(cols["time_s"], float)
     out = np.full(len(time), np.nan)
