@@ -119,7 +119,10 @@ def table(path):
                     f"{r['base_bonds_broken']} / {r['base_bonds']}",
                     f"{r['density_before_kg_m3']:.0f} → {r['density_under_plate_kg_m3']:.0f} "
                     f"({r['column_mass_retained']:.2f})"]
-        print(f"| {r['label']} | " + " | ".join(keys) + f" | {r.get('repeat', 0)} | {cell} | " + " | ".join(vals)
+        length, travel = _get(r["overrides"], "tire_test.bed_length_m"), _get(r["overrides"], "tire_test.travel_m")
+        bed = f"{r.get('repeat', 0)}" + (f" ({length:g} m bed, {travel:g} m drive)" if cell.startswith("tire") and
+                                         (length or travel) else "")
+        print(f"| {r['label']} | " + " | ".join(keys) + f" | {bed} | {cell} | " + " | ".join(vals)
               + f" | {r['wall_time_s']:.0f} |")
 
 

@@ -10,7 +10,12 @@
 # the three beds' mean at 3 kN, 17.7 mm, is at the band's lower edge); at 15 % slip 19.9 / 30.1 mm
 # (net 0.152 / 0.123), neither steady. Plate r = 0.1 m, 5 kN on a 0.6 m scan bed: 29.0 mm, at
 # rest, delta/R* p90 0.106; the 1.0 m plate bed and the Bekker series not measured. Cost: 2.4x the default's particle-steps
-# per tire run (dt 3.2x smaller).
+# per tire run (dt 3.2x smaller). delta/R* p90 under the tread follows (12 kappa p / E*)^(2/3), p the tread's
+# mean pressure, kappa = 0.99 +- 0.05 over the scan: the necks move it only through the sinkage (J1, J2), and
+# <= 0.1 at 5 kN needs grains >= 128 MPa at this sinkage (J3, 150 MPa: 0.093 / 0.078 at 5 / 3 kN, neither
+# cell steady on its bed 0; not adopted). Forces in the figures above were read at the probe's instants,
+# which fell on the low phase of the sintering cycle (Fz -2.6 %, traction -6.8 %, Rx -5.2 % at 5 kN; the rig
+# now averages them).
 run: compacting
 snow:
   particle_radius_m: 0.007
