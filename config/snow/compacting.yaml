@@ -14,7 +14,7 @@
 # mean pressure, kappa = 0.99 +- 0.05 over the scan: the necks move it only through the sinkage (J1, J2), and
 # <= 0.1 at 5 kN needs grains >= 128 MPa at this sinkage (J3, 150 MPa: 0.093 / 0.078 at 5 / 3 kN, neither
 # cell steady on its bed 0; not adopted). Forces in the figures above were read at the probe's instants,
-# which fell on the low phase of the sintering cycle (Fz -2.6 %, traction -6.8 %, Rx -5.2 % at 5 kN; the rig
+# which fell on the low phase of the sintering cycle (Fz -3.3 %, traction -6.8 %, Rx -5.2 % at 5 kN; the rig
 # now averages them).
 run: compacting
 snow:

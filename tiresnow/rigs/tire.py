@@ -165,9 +165,10 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
 class IntervalForces:
     """The tire's contact loads averaged over the interval since the previous probe sample: Fz, Fx,
     Rx, traction (whole tire, the rig's signs) and the driving torque. An observer, called
-    ``FORCE_SUBSAMPLES`` times per probe interval in the rig (every step would cost 13-16 % more
-    per step on the tests' small bed, measured; 10 phases of a smooth cycle average it to well
-    under 0.1 %); :meth:`mean` at a probe step returns the mean of its calls since the previous
+    ``FORCE_SUBSAMPLES`` times per probe interval in the rig (on the tests' small bed, A/B
+    interleaved on a shared machine with a per-repeat scatter of up to +-30 %: every step +13-16 %
+    per step in the means, ten per interval +4 %; one step in 19 of the compacting snow at 5 kN
+    reproduces its step averages to 0.01 %); :meth:`mean` at a probe step returns the mean of its calls since the previous
     sample (previous sample, this one] and starts the next interval (the same values for every
     column read at that step).
 
@@ -175,7 +176,7 @@ class IntervalForces:
     search (a new set of necks every ``snow.pressure_sintering.interval_s``), and with that interval
     equal to the probe's (both 2 ms by default) every sample falls on the same phase of the swing.
     On the compacting snow at 5 kN (docs/calibration.md section 9, ``benchmarks/tire_force_sampling.py``)
-    the instants read Fz 2.6 %, traction 6.8 % and Rx 5.2 % below the step averages."""
+    the instants read Fz 3.3 %, traction 6.8 % and Rx 5.2 % below the step averages."""
 
     def __init__(self, tire, share):
         self.tire, self.share = tire, float(share)
