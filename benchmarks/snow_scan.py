@@ -17,12 +17,14 @@ for docs/data/compacting_scan.jsonl); ``--table FILE`` prints such a file as the
 table of docs/calibration.md section 9 (one row per run) and exits. ``--bed-dir DIR`` keeps each packed
 bed in DIR under the hash of the config without ``snow.base`` and ``snow.pressure_sintering`` (the base
 is added and sintering enabled when a run is built, not while packing, so probes that differ only in
-those share one bed) and reuses it.
+those share one bed) and reuses it. ``--runs-dir DIR`` keeps each run's outputs (time series, summary,
+recording) in ``DIR/<label>_<cell>`` instead of a temporary directory.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import copy
 import json
 import sys
@@ -67,9 +69,11 @@ def parse_pair(text):
 
 
 PAPER_SINKAGE_M = {3000: 0.0234, 5000: 0.0318}  # the paper's median steady sinkage at 5 % slip
-SCAN_KEYS = (("f", "snow.removed_fraction", 1.0, "{:g}"), ("E_b [MPa]", "snow.bonds.young_modulus_Pa", 1e-6, "{:g}"),
+SCAN_KEYS = (("E [MPa]", "snow.young_modulus_Pa", 1e-6, "{:g}"), ("f", "snow.removed_fraction", 1.0, "{:g}"), ("E_b [MPa]", "snow.bonds.young_modulus_Pa", 1e-6, "{:g}"),
              ("σ_b [MPa]", "snow.bonds.tensile_strength_Pa", 1e-6, "{:g}"),
              ("p_s [MPa]", "snow.pressure_sintering.pressure_Pa", 1e-6, "{:g}"),
+             ("neck E [MPa]", "snow.pressure_sintering.young_modulus_Pa", 1e-6, "{:g}"),
+             ("neck r/r", "snow.pressure_sintering.radius_ratio", 1.0, "{:g}"),
              ("base [MPa]", "snow.base.strength_Pa", 1e-6, "{:g}"))
 
 
@@ -82,10 +86,11 @@ def _get(tree, dotted):
 
 
 def table(path):
-    """Markdown, one row per run of a ``--out`` file: the probe's keys, then every criterion."""
+    """Markdown, one row per run of a ``--out`` file: the probe's keys (``–``: not set, the config's
+    default), then every criterion."""
     rows = [json.loads(line) for line in open(path)]
     head = [c for c, *_ in SCAN_KEYS] + ["bed", "cell", "h0 [mm] (vs paper)", "steady (drift [mm])", "λ",
-                                         "δ/R* p90 / max", "net", "μ_eq", "Rx [N]", "Fz [N]", "bonds broken / sintered",
+                                         "δ/R* p90 / max", "net", "μ_eq", "Rx [N]", "Fz [N]", "Fz balance [N]", "bonds broken / sintered",
                                          "base bonds broken", "ρ before → after [kg/m³] (mass)", "wall [s]"]
     print("| probe | " + " | ".join(head) + " |")
     print("|---|" + "---|" * len(head))
@@ -101,18 +106,23 @@ def table(path):
             vals = [f"{r['sinkage_m'] * 1e3:.1f}{vs}", f"{r['steady']} ({r['sinkage_drift_m'] * 1e3:.1f})",
                     f"{r['rebound_ratio']:.2f}", f"{r['overlap_ratio_p90']:.3f} / {r['overlap_ratio_max']:.2f}",
                     f"{r['net_traction_coefficient']:.3f}", f"{r['mu_eq']:.3f}", f"{r['motion_resistance_N']:.0f}",
-                    f"{r['vertical_force_N']:.0f}", f"{r['bonds_broken']} / {r['bonds_sintered']}",
+                    f"{r['vertical_force_N']:.0f}",
+                    f"{r['vertical_force_balance_N']:.0f}" if "vertical_force_balance_N" in r else "–",
+                    f"{r['bonds_broken']} / {r['bonds_sintered']}",
                     f"{r['base_bonds_broken']} / {r['base_bonds']}",
                     f"{r['track_density_before_kg_m3']:.0f} → {r['track_density_after_kg_m3']:.0f} "
                     f"({r['track_column_mass_retained']:.2f})"]
         else:
             vals = [f"{r['sinkage_m'] * 1e3:.1f}", f"at rest {r['equilibrium']}", "–",
                     f"{r['overlap_ratio_p90']:.3f} / {r['overlap_ratio_max']:.2f}", "–", "–", "–",
-                    f"{r['contact_force_N']:.0f}", f"{r['bonds_broken']} / {r['bonds_sintered']}",
+                    f"{r['contact_force_N']:.0f}", "–", f"{r['bonds_broken']} / {r['bonds_sintered']}",
                     f"{r['base_bonds_broken']} / {r['base_bonds']}",
                     f"{r['density_before_kg_m3']:.0f} → {r['density_under_plate_kg_m3']:.0f} "
                     f"({r['column_mass_retained']:.2f})"]
-        print(f"| {r['label']} | " + " | ".join(keys) + f" | {r.get('repeat', 0)} | {cell} | " + " | ".join(vals)
+        length, travel = _get(r["overrides"], "tire_test.bed_length_m"), _get(r["overrides"], "tire_test.travel_m")
+        bed = f"{r.get('repeat', 0)}" + (f" ({length:g} m bed, {travel:g} m drive)" if cell.startswith("tire") and
+                                         (length or travel) else "")
+        print(f"| {r['label']} | " + " | ".join(keys) + f" | {bed} | {cell} | " + " | ".join(vals)
               + f" | {r['wall_time_s']:.0f} |")
 
 
@@ -143,6 +153,8 @@ def main(argv=None):
     ap.add_argument("--out", metavar="FILE", help="append one JSON line per run (whole summary) to FILE")
     ap.add_argument("--bed-dir", metavar="DIR", help="keep and reuse packed beds here (keyed by the config less snow.base, snow.pressure_sintering)")
     ap.add_argument("--table", metavar="FILE", help="print the scan table of an --out FILE and exit")
+    ap.add_argument("--runs-dir", metavar="DIR", help="keep each run's outputs (timeseries.csv, summary.json, ...) "
+                    "in DIR/<label>_<cell> instead of discarding them")
     args = ap.parse_args(argv)
     if args.table:
         return table(args.table)
@@ -161,6 +173,13 @@ def main(argv=None):
     numba.set_num_threads(1)
     tag = f"{args.label} " if args.label else ""
 
+    def run_dir(name):
+        if not args.runs_dir:
+            return tempfile.TemporaryDirectory()
+        path = Path(args.runs_dir) / f"{args.label or 'run'}_{name}"
+        path.mkdir(parents=True, exist_ok=True)
+        return contextlib.nullcontext(str(path))
+
     def record(summary, cell, bed, pack_s):
         if args.out:
             row = dict(summary, cell=cell, label=args.label, overrides=overrides, bed_grains=int(len(bed.radii)),
@@ -173,12 +192,12 @@ def main(argv=None):
         pack_s = time.perf_counter() - t0
         print(f"{tag}tire bed: {len(bed.radii)} grains, {len(bed.bond_pairs)} bonds [{pack_s:.0f} s]", flush=True)
         for load, slip in args.tire:
-            with tempfile.TemporaryDirectory() as d:
+            with run_dir(f"tire{args.repeat}_{load:.0f}N_s{slip:g}") as d:
                 s = run_tire_test(cfg, bed, load, slip, args.repeat, d, progress=False)
             record(s, f"tire {load:.0f} N s={slip:g}", bed, pack_s)
             print(f"{tag}tire Fz={load:.0f} N s={slip:.2f}: h0 {s['sinkage_m'] * 1e3:5.1f} mm  mu_eq {s['mu_eq']:.3f}  "
                   f"lambda {s['rebound_ratio']:.2f}  Rx {s['motion_resistance_N']:.0f} N  Fz_DEM "
-                  f"{s['vertical_force_N']:.0f} N  net {s['net_traction_coefficient']:.3f}  steady {s['steady']} "
+                  f"{s['vertical_force_N']:.0f} N (balance {s['vertical_force_balance_N']:.0f} N)  net {s['net_traction_coefficient']:.3f}  steady {s['steady']} "
                   f"(drift {s['sinkage_drift_m'] * 1e3:+.1f} mm)  density {s['track_density_before_kg_m3']:.0f} -> "
                   f"{s['track_density_after_kg_m3']:.0f} kg/m3 (mass {s['track_column_mass_retained']:.2f})  "
                   f"base bonds broken {s['base_bonds_broken']}  bonds broken {s['bonds_broken']}/"
@@ -192,7 +211,7 @@ def main(argv=None):
         print(f"{tag}plate bed {bed.size[0]:g} x {bed.size[1]:g} x {bed.height:.3f} m: {len(bed.radii)} grains "
               f"[{pack_s:.0f} s]", flush=True)
         for radius, load in args.plate:
-            with tempfile.TemporaryDirectory() as d:
+            with run_dir(f"plate_r{radius:g}_{load:.0f}N") as d:
                 s = run_plate_test(cfg, bed, radius, load, d, progress=False)
             record(s, f"plate r={radius:g} m {load:.0f} N", bed, pack_s)
             print(f"{tag}plate r={radius:.2f} m F={load:.0f} N: z {s['sinkage_m'] * 1e3:5.1f} mm  at rest "

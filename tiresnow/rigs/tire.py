@@ -20,7 +20,11 @@ gross thrust coefficient traction / Fz (``gross_thrust_coefficient``; also ``mu_
 study has used for the paper's "equivalent friction coefficient"; on a rigid floor at full sliding it
 equals the tire–floor friction coefficient), net traction (drawbar-pull) coefficient Fx / Fz =
 (traction - Rx) / Fz (``net_traction_coefficient``: what a road friction coefficient measures) and
-motion resistance coefficient Rx / Fz (``motion_resistance_coefficient``). ``support_force_N`` is the
+motion resistance coefficient Rx / Fz (``motion_resistance_coefficient``). Every force and torque
+column is the mean over ten evenly spaced steps since the previous sample (:class:`IntervalForces`),
+not the value at the sample's instant, which falls on one fixed phase of the pressure-sintering cycle;
+``vertical_force_balance_N`` is the window's mean vertical force from the tire's momentum balance
+(:func:`window_vertical_force`), an independent check of ``vertical_force_N``. ``support_force_N`` is the
 load the bed passes to its walls (sum of the wall reactions minus the bed's weight): in steady state
 it equals the vertical force through Newton's third law, an independent check of it.
 Sinkage h0 = undisturbed surface - lowest point of the tire. λ = h1 / h0 is read at the end of
@@ -85,6 +89,7 @@ from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, s
                    tire_symmetric)
 
 HALF = 2.0  # the simulated half tire carries Fz / 2
+FORCE_SUBSAMPLES = 10  # the force columns: mean of this many evenly spaced steps per probe interval
 RAMP_S = 0.02
 
 
@@ -157,6 +162,47 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
     return sim, tire, share
 
 
+class IntervalForces:
+    """The tire's contact loads averaged over the interval since the previous probe sample: Fz, Fx,
+    Rx, traction (whole tire, the rig's signs) and the driving torque. An observer, called
+    ``FORCE_SUBSAMPLES`` times per probe interval in the rig (on the tests' small bed, A/B
+    interleaved on a shared machine with a per-repeat scatter of up to +-30 %: every step +13-16 %
+    per step in the means, ten per interval +4 %; one step in 19 of the compacting snow at 5 kN
+    reproduces its step averages to 0.01 %); :meth:`mean` at a probe step returns the mean of its calls since the previous
+    sample (previous sample, this one] and starts the next interval (the same values for every
+    column read at that step).
+
+    Why not the loads at the sample's instant: the tire's forces swing with the pressure-sintering
+    search (a new set of necks every ``snow.pressure_sintering.interval_s``), and with that interval
+    equal to the probe's (both 2 ms by default) every sample falls on the same phase of the swing.
+    On the compacting snow at 5 kN (docs/calibration.md section 9, ``benchmarks/tire_force_sampling.py``)
+    the instants read Fz 3.3 %, traction 6.8 % and Rx 5.2 % below the step averages."""
+
+    def __init__(self, tire, share):
+        self.tire, self.share = tire, float(share)
+        self.sums = np.zeros(5)
+        self.steps = 0
+        self._at, self._mean = None, None
+
+    def loads(self, sim):
+        """The loads at this step: Fz, Fx, Rx, traction [N], torque [N m]."""
+        b = sim.body(self.tire)
+        return self.share * np.array([b.contact_force[2], b.contact_force[0], -b.normal_force[0],
+                                      b.tangential_force[0], -b.contact_torque[1]])
+
+    def __call__(self, sim):
+        self.sums += self.loads(sim)
+        self.steps += 1
+
+    def mean(self, sim):
+        if self._at != sim.step_count:
+            self._at = sim.step_count
+            self._mean = self.sums / self.steps if self.steps else self.loads(sim)
+            self.sums = np.zeros(5)
+            self.steps = 0
+        return self._mean
+
+
 def _quantities(cfg, bed, sim, tire, share):
     """The probe's columns {name: f(sim)} and the tire's lowest point f(sim) [m]."""
     t = cfg["tire_test"]
@@ -178,14 +224,18 @@ def _quantities(cfg, bed, sim, tire, share):
             return float("nan")
         return min(max(rut - low(s), 0.0), h0)
 
+    avg = IntervalForces(tire, share)
+    probe_every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))  # attach_probe's interval
+    sim.add_observer(avg, every=max(1, probe_every // FORCE_SUBSAMPLES))  # before the probe: counts its step too
     quantities = {
         "x_m": lambda s: s.body(tire).position[0],
         "sinkage_m": lambda s: surface - low(s),
-        "vertical_force_N": lambda s: share * s.body(tire).contact_force[2],
-        "longitudinal_force_N": lambda s: share * s.body(tire).contact_force[0],
-        "motion_resistance_N": lambda s: -share * s.body(tire).normal_force[0],
-        "traction_N": lambda s: share * s.body(tire).tangential_force[0],
-        "torque_Nm": lambda s: -share * s.body(tire).contact_torque[1],
+        "vertical_force_N": lambda s: avg.mean(s)[0],
+        "vertical_velocity_m_s": lambda s: s.body(tire).velocity[2],
+        "longitudinal_force_N": lambda s: avg.mean(s)[1],
+        "motion_resistance_N": lambda s: avg.mean(s)[2],
+        "traction_N": lambda s: avg.mean(s)[3],
+        "torque_Nm": lambda s: avg.mean(s)[4],
         "h1_m": h1,
         "support_force_N": lambda s: share * (-_wall_z(s) - weight),
     }
@@ -346,6 +396,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     sim.run_steps(int(round(duration / sim.dt)) - sim.step_count)  # = sim.run(duration) from t = 0
 
     cols = probe.columns()
+    cols["vertical_force_interval_N"] = interval_vertical_force(cfg, load_N, cols)
     fz = np.where(cols["vertical_force_N"] != 0.0, cols["vertical_force_N"], np.nan)
     cols["mu_eq"] = cols["traction_N"] / fz
     cols["gross_thrust_coefficient"] = cols["mu_eq"]
@@ -372,6 +423,7 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
                "steady_start_s": float(t_s) if steady else float("nan"),
                "sinkage_drift_m": window_drift(cols["time_s"], cols["sinkage_m"], t_w),
                "sinkage_drift_tolerance_m": float(tol)}
+    summary["vertical_force_balance_N"] = window_vertical_force(cfg, load_N, cols, t_w)
     for key, col in (("sinkage_m", "sinkage_m"), ("vertical_force_N", "vertical_force_N"),
                      ("motion_resistance_N", "motion_resistance_N"), ("traction_N", "traction_N"),
                      ("longitudinal_force_N", "longitudinal_force_N"), ("torque_Nm", "torque_Nm"),
@@ -425,6 +477,49 @@ def _wall_z(sim):
     sim.plane_load(0)  # makes the wall loads current (and the spheres' forces)
     return float(sim.wall_loads[: sim.wall_loads.shape[0] - len(sim.bodies), 2].sum()
                  + sim.forces[sim.fixed, 2].sum())
+
+
+def _load_at(cfg, load_N, t):
+    """The dead load [N] applied at time(s) ``t``: ramped on linearly over the drop's first fifth."""
+    ramp = 0.2 * cfg["tire_test"]["drop_time_s"]
+    return load_N * np.clip(np.asarray(t, float) / ramp, 0.0, 1.0)
+
+
+def interval_vertical_force(cfg, load_N, cols):
+    """The time-averaged vertical contact force [N] over each probe interval (t_k-1, t_k], from the
+    tire's vertical momentum balance m dv/dt = Fc - L(t) - c v (z up):
+
+        mean Fc = mean L + c (z_k - z_k-1) / dt + m (v_k - v_k-1) / dt,   z = -sinkage + const
+
+    with the whole tire's mass ``tire_mass_kg`` and damper ``damping_N_s_m`` (a half tire's halves
+    and its load's half scale together): an estimate of ``vertical_force_N`` (the contact force
+    averaged over the interval's steps, :class:`IntervalForces`) that shares nothing with it but the
+    dynamics, so the two agreeing checks the force reduction. NaN at the first sample."""
+    t = cfg["tire_test"]
+    time = np.asarray(cols["time_s"], float)
+    out = np.full(len(time), np.nan)
+    if len(time) < 2:
+        return out
+    dt = np.diff(time)
+    mid = 0.5 * (time[1:] + time[:-1])  # the load is linear in t inside an interval (ramp, then flat)
+    dz = -np.diff(np.asarray(cols["sinkage_m"], float))
+    dv = np.diff(np.asarray(cols["vertical_velocity_m_s"], float))
+    out[1:] = _load_at(cfg, load_N, mid) + t["damping_N_s_m"] * dz / dt + t["tire_mass_kg"] * dv / dt
+    return out
+
+
+def window_vertical_force(cfg, load_N, cols, t_w):
+    """The time-averaged vertical contact force [N] over the window [t_w, t_end] by the momentum
+    balance (:func:`interval_vertical_force`'s telescoped sum: only the window's end states enter)."""
+    t = cfg["tire_test"]
+    time = np.asarray(cols["time_s"], float)
+    k = int(np.searchsorted(time, t_w - 1e-12))
+    if len(time) - k < 2:
+        return float("nan")
+    span = time[-1] - time[k]
+    z, v = -np.asarray(cols["sinkage_m"], float), np.asarray(cols["vertical_velocity_m_s"], float)
+    load = float(np.mean(_load_at(cfg, load_N, np.linspace(time[k], time[-1], 101))))
+    return float(load + t["damping_N_s_m"] * (z[-1] - z[k]) / span + t["tire_mass_kg"] * (v[-1] - v[k]) / span)
 
 
 def _std_name(key):
