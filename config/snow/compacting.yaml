@@ -9,8 +9,8 @@
 # delta/R* p90 <= 0.1 at 5 kN; on bed 1 16.2 / 26.2 mm, neither steady (bed 2, 3 kN: 18.6 mm, steady;
 # the three beds' mean at 3 kN, 17.7 mm, is at the band's lower edge); at 15 % slip 19.9 / 30.1 mm
 # (net 0.152 / 0.123), neither steady. Plate r = 0.1 m, 5 kN on a 0.6 m scan bed: 29.0 mm, at
-# rest, delta/R* p90 0.106; the 1.0 m plate bed and the Bekker series not measured. Cost: 2.4x the default's particle-steps
-# per tire run (dt 3.2x smaller). delta/R* p90 under the tread follows (12 kappa p / E*)^(2/3), p the tread's
+# rest, delta/R* p90 0.106; on the paper's 1.0 m plate bed 31.9 mm (the Bekker series not measured). Cost: a tire
+# run 2.0x the default's CPU time (benchmarks/snow_cost.py; 3.2x the steps on 26 % fewer spheres). delta/R* p90 under the tread follows (12 kappa p / E*)^(2/3), p the tread's
 # mean pressure, kappa = 0.99 +- 0.05 over the scan: the necks move it only through the sinkage (J1, J2), and
 # <= 0.1 at 5 kN needs grains >= 128 MPa at this sinkage (J3, 150 MPa: 0.093 / 0.078 at 5 / 3 kN, neither
 # cell steady on its bed 0; not adopted). Forces in the figures above were read at the probe's instants,
