@@ -91,6 +91,7 @@ from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, s
 HALF = 2.0  # the simulated half tire carries Fz / 2
 FORCE_SUBSAMPLES = 10  # the force columns: mean of this many evenly spaced steps per probe interval
 RAMP_S = 0.02
+LOAD_RAMP_FRACTION = 0.2  # the dead load is ramped on over this fraction of drop_time_s
 
 
 def check_tire_args(load_N, slip):
@@ -150,7 +151,7 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
     fz = load_N / share
     t_drop, v = t["drop_time_s"], t["speed_m_s"]
     omega = (1.0 + slip) * v / r
-    load = ([0.0, 0.2 * t_drop], [[0] * 6, [0, 0, -fz, 0, 0, 0]])
+    load = ([0.0, LOAD_RAMP_FRACTION * t_drop], [[0] * 6, [0, 0, -fz, 0, 0, 0]])
     vel = ([0.0, t_drop, t_drop + RAMP_S], [[0] * 6, [0] * 6, [v, 0, 0, 0, omega, 0]])
     m = t["tire_mass_kg"] / share
     inertia = m * r * r  # a hoop; only the spin DOF would use it, and it is prescribed
@@ -480,8 +481,8 @@ def _wall_z(sim):
 
 
 def _load_at(cfg, load_N, t):
-    """The dead load [N] applied at time(s) ``t``: ramped on linearly over the drop's first fifth."""
-    ramp = 0.2 * cfg["tire_test"]["drop_time_s"]
+    """The dead load [N] applied at time(s) ``t``: ramped on linearly over ``LOAD_RAMP_FRACTION`` of the drop, as the rig applies it."""
+    ramp = LOAD_RAMP_FRACTION * cfg["tire_test"]["drop_time_s"]
     return load_N * np.clip(np.asarray(t, float) / ramp, 0.0, 1.0)
 
 
