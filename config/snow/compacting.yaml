@@ -12,8 +12,8 @@
 # rest, delta/R* p90 0.106; on the paper's 1.0 m plate bed 31.9 mm (the Bekker series not measured). Cost: a tire
 # run 2.0x the default's CPU time (benchmarks/snow_cost.py; 3.2x the steps on 26 % fewer spheres). delta/R* p90 under the tread follows (12 kappa p / E*)^(2/3), p the tread's
 # mean pressure, kappa = 0.99 +- 0.05 over the scan: the necks move it only through the sinkage (J1, J2), and
-# <= 0.1 at 5 kN needs grains >= 128 MPa at this sinkage (J3, 150 MPa: 0.093 / 0.078 at 5 / 3 kN, neither
-# cell steady on its bed 0; not adopted). Forces in the figures above were read at the probe's instants,
+# <= 0.1 at 5 kN needs grains >= 128 MPa at this sinkage (J3, 150 MPa: p90 0.078-0.094 on beds 0-2, steady
+# in 3 of 6 cells, but 1-7 % less sinkage, out of the band at 3 kN on beds 1-2; not adopted). Forces in the figures above were read at the probe's instants,
 # which fell on the low phase of the sintering cycle (Fz -3.3 %, traction -6.8 %, Rx -5.2 % at 5 kN; the rig
 # now averages them).
 run: compacting
