@@ -64,6 +64,11 @@ def make_recorder(cfg, path, duration_s):
     return RunRecorder(path, max_particles=r["max_particles"], frame_interval_s=interval, color_by=r["color_by"])
 
 
+def probe_interval_steps(cfg, dt):
+    """Steps between two probe samples: ``dem.output_interval_s`` in whole steps of ``dt`` (at least 1)."""
+    return max(1, int(round(cfg["dem"]["output_interval_s"] / dt)))
+
+
 def attach_probe(sim, cfg, out_dir, quantities, *, duration_s, body, body_name, color, label=None):
     """Register a :class:`RigProbe` on ``sim`` every ``dem.output_interval_s`` (recording into a
     temporary ``recording.rrd`` of ``out_dir``) and, with a ``label``, a progress line every
@@ -74,7 +79,7 @@ def attach_probe(sim, cfg, out_dir, quantities, *, duration_s, body, body_name, 
     probe.label = label or ""  # None when the run prints no progress
     probe.recording_paths = (tmp, final)
     probe.attach_body_mesh(sim, color=color)
-    every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))
+    every = probe_interval_steps(cfg, sim.dt)
     sim.add_observer(probe, every=every)
     if label:
         sim.add_observer(ProgressLine(label), every=max(every, int(0.05 / sim.dt)))

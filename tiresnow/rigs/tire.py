@@ -84,7 +84,7 @@ from tiresnow.dem import checkpoint
 from .measure import (bed_motion, detect_steady, overlap_summary, rut_at_stations, rut_height, station_window,
                       steady_drift_tolerance, track_density, window_drift)
 from .base import Base, add_bed
-from .probe import attach_probe, finish_run
+from .probe import attach_probe, finish_run, probe_interval_steps
 from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, simulation_options, tire_geometry,
                    tire_symmetric)
 
@@ -226,7 +226,7 @@ def _quantities(cfg, bed, sim, tire, share):
         return min(max(rut - low(s), 0.0), h0)
 
     avg = IntervalForces(tire, share)
-    probe_every = max(1, int(round(cfg["dem"]["output_interval_s"] / sim.dt)))  # attach_probe's interval
+    probe_every = probe_interval_steps(cfg, sim.dt)  # attach_probe's interval
     sim.add_observer(avg, every=max(1, probe_every // FORCE_SUBSAMPLES))  # before the probe: counts its step too
     quantities = {
         "x_m": lambda s: s.body(tire).position[0],
