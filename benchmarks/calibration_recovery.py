@@ -37,9 +37,9 @@ import numpy as np
 import yaml
 
 from tiresnow.calibration import new_state, parameters_from_config, run_search, target_from_config
-from tiresnow.calibration.evaluate import calibration_rig_config, evaluate_plates, rebond, run_evaluation, shares_bed
+from tiresnow.calibration.evaluate import (calibration_rig_config, candidate_config, evaluate_plates, rebond,
+                                          run_evaluation, shares_bed)
 from tiresnow.calibration.interval import local_fit
-from tiresnow.calibration.parameters import with_values
 from tiresnow.calibration.search import best
 from tiresnow.calibration.targets import PlateTarget
 from tiresnow.config import ConfigError, DEFAULT_CONFIG_PATH, check_fidelity, load_config, merge
@@ -90,11 +90,12 @@ def main(argv=None):
     rig = calibration_rig_config(cfg)
     design = target_from_config(cal)  # only its plates and loads: the sinkage comes from the DEM at TRUE
     dw = cal["density_weight"]
+    checks = {"params": cal["parameters"], "max_settlement_fraction": cal["max_settlement_fraction"]}  # as the workflow
     shared = shares_bed(cfg)
     with tempfile.TemporaryDirectory() as tmp:
         trig = merge(rig, {"plate_test": {"seed": rig["plate_test"]["seed"] + args.target_seed}})
         tbed = make_plate_bed(trig)
-        tcfg = with_values(trig, true)
+        tcfg = candidate_config(trig, true, params)  # tied keys set as for every candidate
         tresp = evaluate_plates(tcfg, design, rebond(tbed, tcfg) if shared else make_plate_bed(tcfg), f"{tmp}/target",
                                 log=lambda s: None)
         target = PlateTarget(design.radius_m, design.load_N, np.asarray(tresp["sinkage_m"]),
@@ -104,14 +105,15 @@ def main(argv=None):
               + f"; all at rest {all(tresp['equilibrium'])}", flush=True)
         bed = make_plate_bed(rig) if shared else None
         if args.floor:
-            ref = run_evaluation(rig, target, true, f"{tmp}/truth", dw, shared_bed=bed, log=lambda s: None)
+            ref = run_evaluation(rig, target, true, f"{tmp}/truth", dw, shared_bed=bed, log=lambda s: None, **checks)
             print_floor(target, ref, rig["plate_test"]["seed"], time.perf_counter() - t0)
             return
         k = [0]
 
         def evaluate(values):
             k[0] += 1
-            return run_evaluation(rig, target, values, f"{tmp}/eval{k[0]}", dw, shared_bed=bed, log=lambda s: None)
+            return run_evaluation(rig, target, values, f"{tmp}/eval{k[0]}", dw, shared_bed=bed, log=lambda s: None,
+                                  **checks)
 
         s = cal["search"]
         state = new_state(params, evaluations=s["evaluations"], batch=s["batch"], initial=s["initial"], seed=s["seed"],
