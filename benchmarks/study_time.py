@@ -79,18 +79,16 @@ def main(argv=None):
     df = read_benchmarks(files)
     print(f"study {run!r}: {len(df)} of the workflow's {len(files)} benchmarked jobs finished ({bench})")
     print(f"{'rule':22s} {'done':>9s} {'mean s':>8s} {'max s':>8s} {'sum s':>9s}")
+    per_rule = df.groupby("rule").s.agg(["size", "mean", "max", "sum"]).reindex(want.index)
     missing_s, unmeasured = 0.0, []
-    done = df.groupby("rule")
-    order = sorted(want.index, key=lambda r: -(done.get_group(r).s.sum() if r in done.groups else 0.0))
-    for rule in order:
+    for rule, g in per_rule.sort_values("sum", ascending=False, na_position="last").iterrows():
         n_want = int(want[rule])
-        if rule not in done.groups:
+        if pd.isna(g["sum"]):
             unmeasured.append(rule)
             print(f"{rule:22s} {0:4d}/{n_want:<4d} {'-':>8s} {'-':>8s} {'-':>9s}  (none finished yet)")
             continue
-        g = done.get_group(rule)
-        print(f"{rule:22s} {len(g):4d}/{n_want:<4d} {g.s.mean():8.1f} {g.s.max():8.1f} {g.s.sum():9.0f}")
-        missing_s += (n_want - len(g)) * g.s.mean()
+        print(f"{rule:22s} {int(g['size']):4d}/{n_want:<4d} {g['mean']:8.1f} {g['max']:8.1f} {g['sum']:9.0f}")
+        missing_s += (n_want - g["size"]) * g["mean"]
     if len(df):
         span = df.end.max() - df.start.min()
         print(f"finished jobs: {df.s.sum():.0f} job-s, wall span {span:.0f} s = {span / 60:.1f} min "
