@@ -53,3 +53,6 @@ snow:
 contact:
   snow_rubber:
     friction: 0.45
+dem:
+  sleep:
+    enabled: false                # measured with every grain awake; sleep's bias on a compacting snow is not measured

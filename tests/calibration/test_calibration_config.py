@@ -99,16 +99,17 @@ def test_calibrate_snow_is_rounds_of_jobs():
     assert counts["calibration_bed"] == 1 and counts["calibration_report"] == 1
 
 
-def test_the_compacting_preset_sinters_inside_hertz_on_a_frozen_base():
-    """config/snow/compacting.yaml (docs/calibration.md section 9) is a valid study on the paper's
-    grain modulus, not the default, and its grains sinter at overlaps where Hertz still holds: two
-    of its grains pressed to delta/R* = 0.01 reach the sintering pressure by the engine's own
-    search, at 0.8 of the threshold's overlap they do not."""
+@pytest.mark.parametrize("preset", ["compacting.yaml", "compacting_stiff.yaml"])
+def test_the_compacting_presets_sinter_inside_hertz_on_a_frozen_base(preset):
+    """config/snow/compacting*.yaml (docs/calibration.md section 9) are valid studies at or above the
+    paper's grain modulus, not the default, and their grains sinter at overlaps where Hertz still
+    holds: two of their grains pressed to delta/R* = 0.01 reach the sintering pressure by the
+    engine's own search, at 0.8 of the threshold's overlap they do not."""
     from tiresnow.dem.bonds import pressed_pairs
     from tiresnow.dem.materials import contact_table
     from tiresnow.rigs.snow import snow_material
 
-    cfg = load_config(DEFAULT_CONFIG_PATH, ROOT / "config" / "snow" / "compacting.yaml")
+    cfg = load_config(DEFAULT_CONFIG_PATH, ROOT / "config" / "snow" / preset)
     check_fidelity(cfg)
     s = cfg["snow"]
     assert s["young_modulus_Pa"] >= 5e7 and s["base"]["kind"] == "frozen" and s["removed_fraction"] > 0
