@@ -6,7 +6,8 @@
 # 3 kN (paper 23.4; mean -18 %) and 31.1 / 28.0 / 29.9 mm at 5 kN (paper 31.8; mean -7 %), delta/R* p90
 # 0.075-0.090 and max <= 0.30 in every cell, lambda 0.14-0.32, net traction coefficient 0.065-0.107,
 # track 247-268 -> 277-304 kg/m3; steady in 4 of 6 cells; at 5 kN 23-29 % of the base bonds break.
-# Missed: bed 1 at 3 kN (-27 %); not measured: 15 % slip, plates, the Bekker series, the study.
+# At 15 % slip on bed 0: 22.1 / 31.3 mm, net 0.148 / 0.108 (rising with slip), 3 kN not steady.
+# Missed: bed 1 at 3 kN (-27 %); not measured: plates, the Bekker series, the study.
 # Cost: 1.22x compacting.yaml's steps (dt ~ E^-1/2).
 run: compacting_stiff
 snow:
