@@ -48,4 +48,4 @@ contact:
     friction: 0.45
 dem:
   sleep:
-    enabled: false                # measured with every grain awake; sleep's bias on a compacting snow is not measured
+    enabled: false                # measured awake; on J4's 5 kN cell sleep moved the means 1-6 % (docs/calibration.md section 9)
