@@ -7,7 +7,9 @@
 # 0.075-0.090 and max <= 0.30 in every cell, lambda 0.14-0.32, net traction coefficient 0.065-0.107,
 # track 247-268 -> 277-304 kg/m3; steady in 4 of 6 cells; at 5 kN 23-29 % of the base bonds break.
 # At 15 % slip on bed 0: 22.1 / 31.3 mm, net 0.148 / 0.108 (rising with slip), 3 kN not steady.
-# Missed: bed 1 at 3 kN (-27 %); not measured: plates, the Bekker series, the study.
+# Plates on a 0.12 m bed (r 0.1 / 0.2 m, 1-5 kN): at rest, but the skeleton crushes between 95 and 159 kPa
+# (r 0.1 m: 5.4 / 9.9 / 28.0 mm at 1 / 3 / 5 kN), so Bekker fits them with R^2 0.94 (n 0.67) and the
+# classical wheel over-predicts the tire by +111 %. Missed: bed 1 at 3 kN (-27 %); the study not run.
 # Cost: 1.22x compacting.yaml's steps (dt ~ E^-1/2).
 run: compacting_stiff
 snow:
