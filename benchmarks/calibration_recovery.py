@@ -12,7 +12,7 @@ parameter's best value, interval and whether it holds the truth, and the wall ti
     python benchmarks/calibration_recovery.py                 # the default calibration domains
     python benchmarks/calibration_recovery.py --domain small  # the rig tests' quarter bed (0.36 m, 4-6 plates of
                                                               # r 0.07 / 0.1 m): minutes instead of hours
-    [--evaluations N] [--batch Q] [--true KEY=VALUE ...] [--target-seed S] [--configfile F]
+    [--evaluations N] [--batch Q] [--jobs J] [--true KEY=VALUE ...] [--target-seed S] [--configfile F]
     python benchmarks/calibration_recovery.py --floor          # no search: the truth on the target bed
                                                               # and on the calibration bed, point by point
 
@@ -21,13 +21,19 @@ for: the truth's own misfit to the target when it runs on the calibration bed (b
 scatter). A search cannot recover the target better than this floor, except by fitting the
 calibration bed's own scatter with wrong parameters.
 
-One numba thread per process (NUMBA_NUM_THREADS=1 recommended); evaluations run one after another.
+One numba thread per process (NUMBA_NUM_THREADS=1 recommended); ``--jobs 2`` runs each round's
+evaluations in two processes, as ``snakemake --cores 2 calibrate_snow`` does (the records, and so
+the search, are the same as one after another: each evaluation is deterministic).
 """
 
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
+import contextlib
+import functools
 import math
+import multiprocessing
 import sys
 import tempfile
 import time
@@ -37,8 +43,8 @@ import numpy as np
 import yaml
 
 from tiresnow.calibration import new_state, parameters_from_config, run_search, target_from_config
-from tiresnow.calibration.evaluate import (calibration_rig_config, candidate_config, evaluate_plates, rebond,
-                                          run_evaluation, shares_bed)
+from tiresnow.calibration.evaluate import (calibration_rig_config, candidate_config, evaluate_plates, evaluation,
+                                          rebond, run_evaluation, shares_bed)
 from tiresnow.calibration.interval import local_fit
 from tiresnow.calibration.search import best
 from tiresnow.calibration.targets import PlateTarget
@@ -63,9 +69,13 @@ def main(argv=None):
     ap.add_argument("--batch", type=int)
     ap.add_argument("--true", type=parse_true, action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--target-seed", type=int, default=1, help="seed of the bed the target plates run on")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="worker processes: a round's evaluations (and the target beside the reference) in parallel")
     ap.add_argument("--floor", action="store_true",
                     help="no search: the truth on the target bed and on the calibration bed, point by point")
     args = ap.parse_args(argv)
+    if args.jobs < 1:
+        ap.error(f"--jobs must be at least 1, got {args.jobs}")
     over = SMALL if args.domain == "small" else {}
     search = {k: v for k, v in (("evaluations", args.evaluations), ("batch", args.batch)) if v is not None}
     if search:
@@ -92,34 +102,28 @@ def main(argv=None):
     dw = cal["density_weight"]
     checks = {"params": cal["parameters"], "max_settlement_fraction": cal["max_settlement_fraction"]}  # as the workflow
     shared = shares_bed(cfg)
-    with tempfile.TemporaryDirectory() as tmp:
-        trig = merge(rig, {"plate_test": {"seed": rig["plate_test"]["seed"] + args.target_seed}})
-        tbed = make_plate_bed(trig)
-        tcfg = candidate_config(trig, true, params)  # tied keys set as for every candidate
-        tresp = evaluate_plates(tcfg, design, rebond(tbed, tcfg) if shared else make_plate_bed(tcfg), f"{tmp}/target",
-                                log=lambda s: None)
-        target = PlateTarget(design.radius_m, design.load_N, np.asarray(tresp["sinkage_m"]),
-                             float(tbed.bulk_density()), design.depth_m, "dem")
-        print(f"target: DEM at {true} on the bed of seed {trig['plate_test']['seed']} ({tbed.n_particles} grains): "
+    trig = merge(rig, {"plate_test": {"seed": rig["plate_test"]["seed"] + args.target_seed}})
+    with tempfile.TemporaryDirectory() as tmp, pool_map(args.jobs) as (submit, mapper):
+        # the target (the truth on its own bed) and the truth on the calibration bed run side by side
+        target_job = submit(truth_response, trig, true, params, design, shared, tmp)
+        bed = make_plate_bed(rig) if shared else None
+        ref_job = submit(truth_response, rig, true, params, design, shared, tmp, bed)
+        tresp, tdensity, tgrains = target_job.result()
+        target = PlateTarget(design.radius_m, design.load_N, np.asarray(tresp["sinkage_m"]), tdensity,
+                             design.depth_m, "dem")
+        print(f"target: DEM at {true} on the bed of seed {trig['plate_test']['seed']} ({tgrains} grains): "
               + ", ".join(f"r {r:g} F {f:g}: {1e3 * z:.2f} mm" for r, f, z in zip(target.radius_m, target.load_N, target.sinkage_m))
               + f"; all at rest {all(tresp['equilibrium'])}", flush=True)
-        bed = make_plate_bed(rig) if shared else None
+        rresp, rdensity, rgrains = ref_job.result()
+        ref = dict(evaluation(true, rresp, target, rdensity, dw), n_particles=rgrains)
         if args.floor:
-            ref = run_evaluation(rig, target, true, f"{tmp}/truth", dw, shared_bed=bed, log=lambda s: None, **checks)
             print_floor(target, ref, rig["plate_test"]["seed"], time.perf_counter() - t0)
             return
-        k = [0]
-
-        def evaluate(values):
-            k[0] += 1
-            return run_evaluation(rig, target, values, f"{tmp}/eval{k[0]}", dw, shared_bed=bed, log=lambda s: None,
-                                  **checks)
-
+        evaluate = functools.partial(evaluate_candidate, rig, target, tmp, dw, bed, checks)
         s = cal["search"]
         state = new_state(params, evaluations=s["evaluations"], batch=s["batch"], initial=s["initial"], seed=s["seed"],
                           polish=s["polish"])
-        state = run_search(state, evaluate, log=lambda line: print(line, flush=True))
-        ref = evaluate(true)  # the truth on the calibration bed
+        state = run_search(state, evaluate, log=lambda line: print(line, flush=True), mapper=mapper)
     b = best(state)
     zb, zt, zr = np.asarray(b["sinkage_m"]), target.sinkage_m, np.asarray(ref["sinkage_m"])
     print(f"best: evaluation {b['k']} of {len(state['evaluations'])}, misfit {b['misfit']:.4f}")
@@ -144,11 +148,46 @@ def main(argv=None):
                                       for e in state["evaluations"]]}, sort_keys=False, width=200))
 
 
+def truth_response(rig, true, params, design, shared, tmp, bed=None):
+    """The plate response at the true parameters on ``rig``'s bed (``bed``, re-bonded, or packed):
+    (response, bulk density, grains)."""
+    from tiresnow.rigs import make_plate_bed
+
+    cfg = candidate_config(rig, true, params)  # tied keys set as for every candidate
+    if shared:
+        bed = rebond(bed if bed is not None else make_plate_bed(rig), cfg)
+    else:
+        bed = make_plate_bed(cfg)
+    response = evaluate_plates(cfg, design, bed, tempfile.mkdtemp(dir=tmp), log=lambda s: None)
+    return response, float(bed.bulk_density()), int(bed.n_particles)
+
+
+def evaluate_candidate(rig, target, tmp, density_weight, bed, checks, values):
+    """One search evaluation, as the workflow's job runs it."""
+    numba.set_num_threads(1)
+    return run_evaluation(rig, target, values, tempfile.mkdtemp(dir=tmp), density_weight, shared_bed=bed,
+                          log=lambda s: None, **checks)
+
+
+@contextlib.contextmanager
+def pool_map(jobs):
+    """(submit, map) over ``jobs`` worker processes (spawned: each loads the compiled kernels from
+    numba's cache), or in this process when ``jobs`` is 1."""
+    if jobs == 1:
+        def submit(fn, *a):
+            done = concurrent.futures.Future()
+            done.set_result(fn(*a))
+            return done
+
+        yield submit, map
+        return
+    with concurrent.futures.ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"),
+                                                initializer=numba.set_num_threads, initargs=(1,)) as pool:
+        yield pool.submit, pool.map
+
+
 def print_floor(target, ref, seed, wall_s):
     """The truth on the calibration bed against the target (the truth on another bed)."""
-    if ref.get("failed"):
-        print(f"the truth failed on the calibration bed: {ref['failure']}")
-        return
     zr = np.asarray(ref["sinkage_m"])
     for r, f, zt, z in zip(target.radius_m, target.load_N, target.sinkage_m, zr):
         print(f"r {r:g} m, F {f:g} N: target {1e3 * zt:.2f} mm, truth on the calibration bed (seed {seed}) "

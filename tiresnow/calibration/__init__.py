@@ -21,17 +21,19 @@ __all__ = ["PlateTarget", "bekker_sinkage", "target_from_config", "Parameter", "
            "progress_line", "round_sizes", "local_fit", "run_search"]
 
 
-def run_search(state, evaluate, log=print):
+def run_search(state, evaluate, log=print, mapper=map):
     """Run a search to its budget in rounds: ``ask`` a batch, ``evaluate(values) -> record`` each
     (a dict with ``misfit`` and ``residuals``; :func:`tiresnow.calibration.evaluate.evaluation`),
-    ``tell`` the round; one progress line per evaluation. The workflow runs the same three steps as
-    jobs (ask, one job per evaluation, tell). Returns the final state."""
+    ``tell`` the round; one progress line per evaluation. ``mapper(evaluate, batch)`` runs a round
+    (``map``: one after another; a process pool's ``map``: in parallel, records in batch order). The
+    workflow runs the same three steps as jobs (ask, one job per evaluation, tell). Returns the final
+    state."""
     while True:
         batch = ask(state)
         if not batch:
             break
         n0 = len(state["evaluations"])
-        state = tell(state, [evaluate(v) for v in batch])
+        state = tell(state, list(mapper(evaluate, batch)))
         for e in state["evaluations"][n0:]:
             log(progress_line(state, e))
     return state
