@@ -79,6 +79,24 @@ def test_steady_cells_exclude_unsteady_runs(runs, cells):
     assert c["sinkage_m_median"] == pytest.approx(used["sinkage_m"].median())
 
 
+def test_no_steady_run_stops_with_what_the_runs_measured():
+    """A snow the tire sinks into without settling (measured: the Wong preset on the 0.12 m bed):
+    no cell can be averaged, and the message says by how much the runs missed, and what to change."""
+    every = {(f, s, k) for f in (3000.0, 5000.0) for s in (0.05, 0.15) for k in range(1)}
+    raw = tire_summaries(loads=(3000, 5000), slips=(0.05, 0.15), repeats=1, unsteady=every)
+    for i, r in enumerate(raw):
+        r.update(sinkage_drift_m=(3.3 + 0.6 * i) * 1e-3, sinkage_drift_tolerance_m=2.0e-3, surface_m=0.110)
+    with pytest.raises(study.NoSteadyRunError) as info:
+        study.steady_cells(study.tire_table(raw))
+    msg = str(info.value)
+    assert "\n" not in msg and msg.startswith("none of the 4 tire runs reached steady state"), msg
+    assert "drifts 3.3-5.1 mm over the steady window (allowed 2.0-2.0 mm)" in msg and "110 mm deep" in msg, msg
+    assert "tire_test.travel_m" in msg
+    # one steady run is enough to go on
+    raw[2]["steady"] = True
+    assert len(study.steady_cells(study.tire_table(raw))) == 1
+
+
 def test_steady_cells_average_the_bed_motion_where_the_summaries_carry_it(runs):
     assert "bottom_slip_behind_m" not in study.steady_cells(runs)  # older summaries: not required
     moved = runs.assign(bottom_slip_behind_m=-1e-3 * runs["repeat"], far_speed_ahead_m_s=0.01)

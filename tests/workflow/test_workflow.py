@@ -269,6 +269,30 @@ def test_a_damaged_summary_fails_its_reader_in_one_line_and_only_its_run_is_redo
     assert f"output: {run.relative_to(work)}/summary.json" in dry.stdout + dry.stderr
 
 
+def test_a_study_with_no_steady_tire_run_stops_on_one_line(tmp_path, monkeypatch, capfd):
+    """workflow/scripts/_helpers.logged: NoSteadyRunError (collect_tire_runs) ends the job as a refusal
+    does: exit status 1, its one line in the log and on stderr, no traceback, its outputs removed."""
+    import sys
+    from types import SimpleNamespace
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    import _helpers
+
+    from tiresnow.analysis.tables import NoSteadyRunError
+
+    out = tmp_path / "steady_state.csv"
+    out.write_text("half")
+    job = SimpleNamespace(log=[str(tmp_path / "job.log")], input=[], output=[str(out)], rule="collect_tire_runs")
+    monkeypatch.setattr(_helpers, "DEBUG", False)
+    with pytest.raises(SystemExit) as info:
+        with _helpers.logged(job):
+            raise NoSteadyRunError("none of the 4 tire runs reached steady state")
+    assert info.value.code == 1 and not out.exists()
+    assert capfd.readouterr().err.strip() == "tiresnow: error: none of the 4 tire runs reached steady state"
+    log = (tmp_path / "job.log").read_text()
+    assert log.count("\n") == 1 and "Traceback" not in log
+
+
 def test_a_refusal_in_a_script_is_one_line_in_the_log_and_on_stderr(tmp_path, monkeypatch, capfd):
     """workflow/scripts/_helpers.logged: an ArtifactError ends the job with exit status 1, one line
     in the rule's log and on stderr, its outputs removed; TIRESNOW_DEBUG=1 re-raises it instead."""

@@ -29,7 +29,7 @@ from .model_errors import KEYS, cell_means
 
 __all__ = ["TIRE_QUANTITIES", "BED_MOTION_QUANTITIES",
            "BED_KINDS", "plate_table", "calibrate_bekker", "bekker_params", "tire_table",
-           "steady_runs", "steady_cells", "rigid_mode_check", "bed_kind", "quoted_interval"]
+           "steady_runs", "steady_cells", "rigid_mode_check", "bed_kind", "quoted_interval", "NoSteadyRunError"]
 
 TIRE_QUANTITIES = (
     "sinkage_m", "vertical_force_N", "motion_resistance_N", "traction_N", "longitudinal_force_N",
@@ -221,6 +221,26 @@ def tire_table(summaries: Iterable[Mapping]) -> pd.DataFrame:
     return df.sort_values(["load_N", "slip", "repeat"]).reset_index(drop=True)
 
 
+class NoSteadyRunError(ValueError):
+    """No tire run of the study reached steady state: there is nothing the statistics may average.
+    A result of the DEM runs, not a bad file: the workflow stops on it with its one-line message."""
+
+
+def _no_steady_message(runs: pd.DataFrame) -> str:
+    drift = runs["sinkage_drift_m"].to_numpy(float) * 1e3
+    msg = (f"none of the {len(runs)} tire runs reached steady state, so no statistic can use them: the sinkage "
+           f"still drifts {np.nanmin(drift):.1f}-{np.nanmax(drift):.1f} mm over the steady window")
+    if "sinkage_drift_tolerance_m" in runs:
+        tol = runs["sinkage_drift_tolerance_m"].to_numpy(float) * 1e3
+        msg += f" (allowed {np.nanmin(tol):.1f}-{np.nanmax(tol):.1f} mm)"
+    z = runs["sinkage_m"].to_numpy(float) * 1e3
+    msg += f" at sinkages of {np.nanmin(z):.1f}-{np.nanmax(z):.1f} mm"
+    if "surface_m" in runs:
+        msg += f" on a bed {1e3 * float(np.nanmin(runs['surface_m'])):.0f} mm deep"
+    return (msg + "; drive further (tire_test.travel_m, on a longer tire_test.bed_length_m) or check the snow "
+            "against the tire bed (each run's summary.json and timeseries.csv)")
+
+
 def steady_runs(runs: pd.DataFrame) -> pd.DataFrame:
     """The runs that reached steady state (the only ones any statistic uses)."""
     return runs[runs["steady"]].reset_index(drop=True)
@@ -242,7 +262,7 @@ def steady_cells(runs: pd.DataFrame, *, confidence: float = 0.95) -> pd.DataFram
     bed each; NaN with one run), ``n_runs`` (steady) and ``n_runs_total`` (all runs of the cell)."""
     used = steady_runs(runs)
     if used.empty:
-        raise ValueError("no tire run reached steady state; nothing to average")
+        raise NoSteadyRunError(_no_steady_message(runs))
     q = [c for c in (*TIRE_QUANTITIES, *BED_MOTION_QUANTITIES) if c in used]
     cells = cell_means(used, quantities=q)
     g = used.groupby(list(KEYS), sort=True)

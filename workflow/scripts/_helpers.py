@@ -108,6 +108,8 @@ def logged(snakemake):
         except Exception as err:
             if _is_refusal(err):
                 refuse(snakemake, err, logger)
+            if _is_study_stop(err):
+                stop(snakemake, str(err), logger)
             raise
         return
     Path(log).parent.mkdir(parents=True, exist_ok=True)
@@ -124,6 +126,8 @@ def logged(snakemake):
         except Exception as err:
             if _is_refusal(err):
                 refuse(snakemake, err, logger)
+            if _is_study_stop(err):
+                stop(snakemake, str(err), logger)
             logger.exception("rule %s failed", snakemake.rule)
             raise
         finally:
@@ -133,13 +137,31 @@ def logged(snakemake):
 # ------------------------------------------------------------------- damaged and foreign inputs
 
 DEBUG = os.environ.get("TIRESNOW_DEBUG", "") not in ("", "0")
-"""TIRESNOW_DEBUG=1: a refused file fails the job with the full traceback."""
+"""TIRESNOW_DEBUG=1: a refused file (or a study stop) fails the job with the full traceback."""
 
 
 def _is_refusal(err) -> bool:
     from tiresnow.artifacts import ArtifactError
 
     return isinstance(err, ArtifactError) and not DEBUG
+
+
+def _is_study_stop(err) -> bool:
+    from tiresnow.analysis.tables import NoSteadyRunError
+
+    return isinstance(err, NoSteadyRunError) and not DEBUG
+
+
+def stop(snakemake, line, logger):
+    """Fail the job on one line: in the rule's log and on stderr, this job's outputs deleted, exit
+    status 1, no traceback. For a refused input (:func:`refuse`) and for a study whose DEM runs
+    leave nothing to analyse (:class:`tiresnow.analysis.tables.NoSteadyRunError`)."""
+    for out in snakemake.output:
+        with contextlib.suppress(OSError):
+            os.unlink(str(out))
+    logger.error("%s", line)
+    print(f"tiresnow: error: {line}", file=sys.__stderr__, flush=True)
+    raise SystemExit(1)
 
 
 def _workflow_made(path) -> bool:
@@ -159,13 +181,7 @@ def refuse(snakemake, err, logger):
     it (Snakemake does not remake a missing intermediate file whose consumers' outputs exist)."""
     path = Path(err.path)
     inputs = {Path(str(f)).resolve() for f in snakemake.input}
-    line = err.in_workflow() if path.resolve() in inputs and _workflow_made(path) else str(err)
-    for out in snakemake.output:
-        with contextlib.suppress(OSError):
-            os.unlink(str(out))
-    logger.error("%s", line)
-    print(f"tiresnow: error: {line}", file=sys.__stderr__, flush=True)
-    raise SystemExit(1)
+    stop(snakemake, err.in_workflow() if path.resolve() in inputs and _workflow_made(path) else str(err), logger)
 
 
 def study(snakemake) -> dict:
