@@ -164,7 +164,6 @@ def truth_response(rig, true, params, design, shared, tmp, bed=None):
 
 def evaluate_candidate(rig, target, tmp, density_weight, bed, checks, values):
     """One search evaluation, as the workflow's job runs it."""
-    numba.set_num_threads(1)
     return run_evaluation(rig, target, values, tempfile.mkdtemp(dir=tmp), density_weight, shared_bed=bed,
                           log=lambda s: None, **checks)
 
