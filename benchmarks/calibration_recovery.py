@@ -37,23 +37,32 @@ import multiprocessing
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 import numba
 import numpy as np
 import yaml
 
 from tiresnow.calibration import new_state, parameters_from_config, run_search, target_from_config
-from tiresnow.calibration.evaluate import (calibration_rig_config, candidate_config, evaluate_plates, evaluation,
-                                          rebond, run_evaluation, shares_bed)
+from tiresnow.calibration.evaluate import (calibration_rig_config, candidate_plates, evaluation, run_evaluation,
+                                          shares_bed)
 from tiresnow.calibration.interval import local_fit
 from tiresnow.calibration.search import best
 from tiresnow.calibration.targets import PlateTarget
 from tiresnow.config import ConfigError, DEFAULT_CONFIG_PATH, check_fidelity, load_config, merge
 
-SMALL = {"plate_test": {"max_time_s": 0.6, "load_ramp_s": 0.1},
-         "calibration": {"target": {"depth_m": 0.085, "bekker": {"radii_m": [0.07, 0.1], "loads_N": [500, 1000, 1500]}},
-                         "bed_length_m": 0.36, "bed_width_m": 0.36, "plate_symmetry": "quarter"}}
+SMALL = Path(__file__).resolve().parents[1] / "config" / "test" / "calibrate.yaml"
+"""The small domain is the CI stage's: its quarter bed, plates and plate settings (not its search)."""
 TRUE = {"snow.bonds.young_modulus_Pa": 2.0e6, "snow.pressure_sintering.pressure_Pa": 1.0e6}
+
+
+def small_domain() -> dict:
+    """config/test/calibrate.yaml less its run name, preset name and search."""
+    over = yaml.safe_load(SMALL.read_text())
+    over.pop("run", None)
+    for key in ("name", "search"):
+        over["calibration"].pop(key, None)
+    return over
 
 
 def parse_true(text):
@@ -76,7 +85,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.jobs < 1:
         ap.error(f"--jobs must be at least 1, got {args.jobs}")
-    over = SMALL if args.domain == "small" else {}
+    over = small_domain() if args.domain == "small" else {}
     search = {k: v for k, v in (("evaluations", args.evaluations), ("batch", args.batch)) if v is not None}
     if search:
         over = merge(over, {"calibration": {"search": search}})
@@ -149,16 +158,14 @@ def main(argv=None):
 
 
 def truth_response(rig, true, params, design, shared, tmp, bed=None):
-    """The plate response at the true parameters on ``rig``'s bed (``bed``, re-bonded, or packed):
-    (response, bulk density, grains)."""
+    """The plate response at the true parameters on ``rig``'s bed (``bed``, or the one it packs;
+    re-bonded when the parameters only touch bonds): (response, bulk density, grains)."""
     from tiresnow.rigs import make_plate_bed
 
-    cfg = candidate_config(rig, true, params)  # tied keys set as for every candidate
-    if shared:
-        bed = rebond(bed if bed is not None else make_plate_bed(rig), cfg)
-    else:
-        bed = make_plate_bed(cfg)
-    response = evaluate_plates(cfg, design, bed, tempfile.mkdtemp(dir=tmp), log=lambda s: None)
+    if shared and bed is None:
+        bed = make_plate_bed(rig)
+    response, bed = candidate_plates(rig, design, true, tempfile.mkdtemp(dir=tmp), bed if shared else None,
+                                     log=lambda s: None, params=params)
     return response, float(bed.bulk_density()), int(bed.n_particles)
 
 

@@ -4,12 +4,13 @@ The target is the DEM's own plate response at a known bond modulus, run on the c
 itself (one bed, no bed-to-bed scatter: the DEM is deterministic there, so the search can meet
 the target exactly); the search starts from a Latin hypercube over the bounds, the same driver,
 evaluation and interval code as `snakemake calibrate_snow`. The small domain of
-`benchmarks/calibration_recovery.py --domain small` (the rig tests' quarter bed, 933 grains) with
-four plates instead of six: about 20 s of CPU per evaluation."""
+`benchmarks/calibration_recovery.py --domain small` and of `.ci/calibrate`
+(`config/test/calibrate.yaml`: the rig tests' quarter bed, 933 grains) with four plates instead of six: about 20 s of CPU per evaluation."""
 
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,20 +21,19 @@ from tiresnow.calibration import local_fit, new_state, parameters_from_config, r
 from tiresnow.calibration.evaluate import calibration_rig_config, run_evaluation  # noqa: E402
 from tiresnow.calibration.search import best  # noqa: E402
 from tiresnow.calibration.targets import PlateTarget  # noqa: E402
-from tiresnow.config import load_config  # noqa: E402
+from tiresnow.config import DEFAULT_CONFIG_PATH, load_config  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
 
 KEY = "snow.bonds.young_modulus_Pa"
 TRUE = 1.5e6
-TINY = {
-    "plate_test": {"max_time_s": 0.6, "load_ramp_s": 0.1},
-    "calibration": {
-        "target": {"depth_m": 0.085, "bekker": {"radii_m": [0.07, 0.10], "loads_N": [500, 1500]}},
-        "parameters": [{"key": KEY, "low": 3.0e5, "high": 5.0e6, "scale": "log"}],
-        "density_weight": 0.0,
-        "bed_length_m": 0.36, "bed_width_m": 0.36, "plate_symmetry": "quarter",
-        "search": {"evaluations": 6, "initial": 3, "batch": 1, "seed": 0, "polish": True},
-    },
-}
+TINY = ROOT / "config" / "test" / "calibrate.yaml"   # the CI stage's quarter bed, its plates and plate settings
+OVER = {"calibration": {
+    "target": {"bekker": {"loads_N": [500, 1500]}},
+    "parameters": [{"key": KEY, "low": 3.0e5, "high": 5.0e6, "scale": "log"}],
+    "density_weight": 0.0,
+    "search": {"evaluations": 6, "initial": 3, "batch": 1, "seed": 0, "polish": True},
+}}
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +41,7 @@ def recovered(tmp_path_factory):
     from tiresnow.rigs import make_plate_bed
 
     tmp = tmp_path_factory.mktemp("calibration_dem")
-    cfg = load_config(overrides=TINY)
+    cfg = load_config(DEFAULT_CONFIG_PATH, TINY, overrides=OVER)
     cal = cfg["calibration"]
     rig = calibration_rig_config(cfg)
     params = parameters_from_config(cal)

@@ -39,8 +39,8 @@ from .parameters import expand, parameters_from_config, rebond_only, with_values
 from .search import misfit, residuals
 from .targets import PlateTarget, target_from_config
 
-__all__ = ["calibration_rig_config", "shares_bed", "rebond", "evaluate_plates", "evaluation", "failed_evaluation",
-           "check_settlement", "CANDIDATE_FAILURES"]
+__all__ = ["calibration_rig_config", "shares_bed", "rebond", "evaluate_plates", "candidate_plates", "evaluation",
+           "failed_evaluation", "check_settlement", "CANDIDATE_FAILURES"]
 
 
 def calibration_rig_config(cfg) -> dict:
@@ -127,21 +127,29 @@ def check_settlement(bed, depth_m, max_fraction) -> None:
                            f"it collapsed under its own weight")
 
 
-def run_evaluation(rig_cfg, target, values, out_dir, density_weight, shared_bed=None, log=print, params=(),
-                   max_settlement_fraction=None) -> dict:
-    """One evaluation end to end: the candidate's bed (re-bonded ``shared_bed``, or packed), its
-    plate runs, its record (:func:`evaluation`); ``params`` (``calibration.parameters``) ties keys;
-    ``max_settlement_fraction`` (None: no check) refuses a bed that settled below the target depth
-    (:func:`check_settlement`)."""
+def candidate_plates(rig_cfg, design, values, out_dir, shared_bed=None, log=print, params=(),
+                     max_settlement_fraction=None):
+    """The candidate's bed (re-bonded ``shared_bed``, or packed) and its plate runs at ``design``'s
+    plates and loads: ``(response, bed)``. ``params`` (``calibration.parameters``) ties keys;
+    ``max_settlement_fraction`` (None: no check) refuses a bed that settled below ``design.depth_m``
+    (:func:`check_settlement`). A snow that cannot be tested raises one of ``CANDIDATE_FAILURES``."""
     from tiresnow import rigs
 
-    t0 = time.perf_counter()
     cfg = candidate_config(rig_cfg, values, params)
+    bed = rebond(shared_bed, cfg) if shared_bed is not None else rigs.make_plate_bed(cfg)
+    if max_settlement_fraction is not None:
+        check_settlement(bed, design.depth_m, max_settlement_fraction)
+    return evaluate_plates(cfg, design, bed, out_dir, log=log), bed
+
+
+def run_evaluation(rig_cfg, target, values, out_dir, density_weight, shared_bed=None, log=print, params=(),
+                   max_settlement_fraction=None) -> dict:
+    """One evaluation end to end: :func:`candidate_plates` against ``target``, its record
+    (:func:`evaluation`, or :func:`failed_evaluation` for a snow that cannot be tested)."""
+    t0 = time.perf_counter()
     try:
-        bed = rebond(shared_bed, cfg) if shared_bed is not None else rigs.make_plate_bed(cfg)
-        if max_settlement_fraction is not None:
-            check_settlement(bed, target.depth_m, max_settlement_fraction)
-        response = evaluate_plates(cfg, target, bed, out_dir, log=log)
+        response, bed = candidate_plates(rig_cfg, target, values, out_dir, shared_bed, log, params,
+                                         max_settlement_fraction)
     except CANDIDATE_FAILURES as err:
         rec = failed_evaluation(values, err)
         log(f"  candidate failed: {rec['failure']}")
