@@ -1,0 +1,19 @@
+# The study on the compacting candidate (config/snow/compacting_stiff.yaml), a reduced design, given
+# after the preset:
+#   snakemake --cores 2 --configfile config/snow/compacting_stiff.yaml config/test/compacting_reduced.yaml
+# Plates: 3 radii x 3 loads on one protocol bed and on the tire-depth bed; tire: 3 loads x 3 slips x
+# 1 repeat; no deep controls. Measured in docs/calibration.md section 9 ("The study on the candidate").
+# Keys not set here come from config/config.yaml and the preset.
+run: compacting_reduced
+
+plate_test:
+  radii_m: [0.10, 0.15, 0.20]
+  loads_N: [1000, 3000, 5000]
+  bed_repeats: 1
+  control_deep_bed: false
+
+tire_test:
+  loads_N: [3000, 4000, 5000]
+  slips: [0.05, 0.10, 0.15]
+  repeats: 1
+  control_deep_bed: false
