@@ -1,8 +1,9 @@
 """The shear-box rig: fidelity floors refused naming the key; on a frictional, cohesionless bed
-the rig obeys Coulomb's closed form (the peak shear stress at a second normal stress is σ tan φ of
-the friction angle measured at the first, no intercept), the upper and lower box carry equal and
-opposite shear forces (momentum balance), and the shear plane carries the lid's load (dead load
-plus the damper's resistance to the lid's motion) plus the grains above it (vertical balance)."""
+the rig obeys Coulomb's closed form (the shear stress at a second normal stress is σ tan φ of the
+friction angle measured at the first, no intercept; on the mean over boxes, since one 10-diameter
+box scatters), the upper and lower box carry equal and opposite shear forces (momentum balance),
+the shear plane carries the lid's load (dead load plus the damper's resistance to the lid's
+motion) plus the grains above it (vertical balance), and the lid starts clear of every grain."""
 
 import math
 
@@ -11,7 +12,7 @@ import pandas as pd
 import pytest
 
 from tiresnow.config import ConfigError, load_config
-from tiresnow.rigs.shear import check_shear_fidelity, make_shear_bed, run_shear_test
+from tiresnow.rigs.shear import build_shear_simulation, check_shear_fidelity, lid_start_height, make_shear_bed, run_shear_test
 
 BOX = {"box_length_m": 0.14, "box_width_m": 0.14, "box_height_m": 0.084, "load_ramp_s": 0.05, "settle_s": 0.03,
        "shear_speed_m_s": 0.2, "shear_displacement_m": 0.015}
@@ -46,29 +47,58 @@ def test_floors_refused_naming_the_key(key, value, floor):
         check_fidelity(cfg)
 
 
+BOXES = 4  # packings (seeds 200..203): one box's 60 / 20 kPa ratio scatters 0.84-1.08 over 8 seeds (measured)
+
+
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
+    out = tmp_path_factory.mktemp("shear")
+    boxes = []
+    for k in range(BOXES):
+        cfg = cohesionless_config(seed=200 + k)
+        bed = make_shear_bed(cfg)
+        res = {}
+        for sigma in (20e3, 60e3):
+            d = out / f"b{k}s{int(sigma)}"
+            s = run_shear_test(cfg, bed, sigma, d, progress=False)
+            res[sigma] = (s, pd.read_csv(d / "timeseries.csv"))
+        boxes.append((cfg, bed, res))
+    return boxes
+
+
+@pytest.mark.parametrize("which, rel", [("peak", 0.15), ("residual", 0.10)])
+def test_coulomb_closed_form_on_cohesionless_bed(runs, which, rel):
+    ratios = []
+    for _, _, res in runs:
+        (s1, _), (s2, _) = res[20e3], res[60e3]
+        tan_phi = s1[f"{which}_shear_stress_Pa"] / s1[f"{which}_normal_stress_Pa"]
+        assert 0.2 < tan_phi < 1.5  # a frictional bed: some friction angle
+        ratios.append(s2[f"{which}_shear_stress_Pa"] / (s2[f"{which}_normal_stress_Pa"] * tan_phi))
+    # Coulomb: tau(60 kPa) = sigma tan phi(20 kPa). The peak may fall a little with sigma (less
+    # dilation under a higher stress), the residual (critical-state) ratio not
+    assert np.mean(ratios) == pytest.approx(1.0, rel=rel)
+
+
+def test_lid_starts_clear_of_the_highest_grain():
+    """On a porous bed a grain stands well above the mean surface; the lid starts above it and the
+    first steps do not kick it (a stiff grain started inside the lid leaves at tens of m/s)."""
     cfg = cohesionless_config()
     bed = make_shear_bed(cfg)
-    out = tmp_path_factory.mktemp("shear")
-    res = {}
-    for sigma in (20e3, 60e3):
-        s = run_shear_test(cfg, bed, sigma, out / f"s{int(sigma)}", progress=False)
-        res[sigma] = (s, pd.read_csv(out / f"s{int(sigma)}" / "timeseries.csv"))
-    return cfg, bed, res
-
-
-def test_coulomb_closed_form_on_cohesionless_bed(runs):
-    _, _, res = runs
-    (s1, _), (s2, _) = res[20e3], res[60e3]
-    tan_phi = s1["peak_shear_stress_Pa"] / s1["peak_normal_stress_Pa"]
-    assert 0.2 < tan_phi < 1.5  # a frictional bed: some friction angle
-    predicted = s2["peak_normal_stress_Pa"] * tan_phi
-    assert s2["peak_shear_stress_Pa"] == pytest.approx(predicted, rel=0.15)
+    top = bed.positions[:, 2] + bed.radii
+    k = int(np.argmax(top))
+    lift = bed.surface_height + 0.7 * bed.radii[k] - top[k]  # the porous candidate's highest grain: +0.73 r
+    bed.positions[k, 2] += max(lift, 0.0)
+    sim, ids = build_shear_simulation(cfg, bed, 20e3)
+    lid = sim.body(ids["lid"])
+    underside = lid.position[2] - 0.5 * cfg["shear_test"]["lid_thickness_m"]
+    assert underside == pytest.approx(lid_start_height(bed))
+    assert underside > (bed.positions[:, 2] + bed.radii).max()
+    sim.run_steps(50)
+    assert np.abs(sim.velocities).max() < 0.5  # settling speeds, not a kick
 
 
 def test_momentum_and_vertical_balance(runs):
-    cfg, bed, res = runs
+    cfg, bed, res = runs[0]
     s = cfg["shear_test"]
     for sigma, (summ, ts) in res.items():
         assert summ["force_balance"] < 0.05

@@ -14,9 +14,10 @@ Set-up (a DEM direct-shear box after ASTM D3080, built from the engine's two sha
   up to z_s, the upper pair's down to z_s + ``shear_gap_m`` (the gap centred on half the bed's
   height). Wall thickness ``2 h`` exceeds the
   travel, so the overhanging upper sample rests on the lower wall's top (as in a real box);
-* a rigid lid (a disk wider than the box) rests on the sample; its vertical DOF is free under a
-  dead load ramped to σ_n · L · W over ``load_ramp_s`` (a damper ``damping_N_s_m`` stops it
-  rattling), and it moves along x with the upper walls.
+* a rigid lid (a disk wider than the box) starts just above the highest grain and comes to rest
+  on the sample; its vertical DOF is free under a dead load ramped to σ_n · L · W over
+  ``load_ramp_s`` (a damper ``damping_N_s_m`` stops it rattling), and it moves along x with the
+  upper walls.
 
 After ``load_ramp_s + settle_s`` the upper walls and the lid are driven at ``shear_speed_m_s``
 (ramped on over 10 ms) until they have moved ``shear_displacement_m``.
@@ -62,6 +63,7 @@ HEIGHT_DIAMETERS = 6.0
 MAX_TRAVEL_FRACTION = 0.25
 GAP_RADII = 1.5
 WALL_RADIUS_FACTOR = 25.0
+LID_CLEARANCE_RADII = 0.05
 RAMP_S = 0.01
 G = 9.81
 
@@ -108,6 +110,14 @@ def shear_plane_height(bed, gap_m):
     return 0.5 * bed.surface_height - 0.5 * gap_m
 
 
+def lid_start_height(bed):
+    """The lid's underside at the start [m]: ``LID_CLEARANCE_RADII`` mean grain radii above the
+    highest grain top, so that no grain starts inside the lid (on a porous bed the highest grain
+    stands up to 0.7 radii above the mean surface, and a stiff grain started inside the lid is
+    kicked out at tens of m/s)."""
+    return float((bed.positions[:, 2] + bed.radii).max()) + LID_CLEARANCE_RADII * float(np.mean(bed.radii))
+
+
 def build_shear_simulation(cfg, bed, normal_stress_Pa):
     """The shear-box :class:`~tiresnow.dem.Simulation` and its body indices
     ``{"lower": (back, front), "upper": (back, front), "lid": k}`` and the floor plane index."""
@@ -144,8 +154,7 @@ def build_shear_simulation(cfg, bed, normal_stress_Pa):
     thick = s["lid_thickness_m"]
     load = normal_stress_Pa * lx * ly
     ramp = ([0.0, s["load_ramp_s"]], [[0] * 6, [0, 0, -load, 0, 0, 0]])
-    lid = sim.add_body(dem.disk(size, thick, position=(0.5 * lx, 0.5 * ly, bed.surface_height + 0.5 * thick +
-                                                       0.25 * cfg["snow"]["particle_radius_m"]),
+    lid = sim.add_body(dem.disk(size, thick, position=(0.5 * lx, 0.5 * ly, lid_start_height(bed) + 0.5 * thick),
                                 material=STEEL, mass=s["lid_mass_kg"], free=(False, False, True, False, False, False),
                                 velocity=drive, load=ramp, damping=s["damping_N_s_m"]))
     attach_sintering(sim, cfg)
