@@ -3,9 +3,9 @@
 #   snakemake --cores 2 --configfile config/snow/compacting_stiff.yaml config/test/compacting_reduced.yaml
 # Plates: 3 radii x 3 loads on one protocol bed and on the tire-depth bed (0.075 m added to the paper's
 # 0.10 and 0.20 m: 57-283 kPa, past this snow's crushing pressure of 95-159 kPa); tire: 3 loads x 3 slips x
-# 1 repeat; no deep controls; no shear stage (on this porous bed of 150 MPa grains the shear box's lid,
-# started at the mean surface, overlaps the highest grain by 3.4 mm and the first step fails the health check:
-# docs/calibration.md section 9). Measured in docs/calibration.md section 9 ("The study on the candidate").
+# 1 repeat; no deep controls; no shear stage (the design was measured without it; the candidate's shear box,
+# run apart, is in docs/calibration.md section 9, and its traction predictions have not been run end to end).
+# Measured in docs/calibration.md section 9 ("The study on the candidate").
 # Keys not set here come from config/config.yaml and the preset.
 run: compacting_reduced
 
