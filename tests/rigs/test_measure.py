@@ -1,12 +1,13 @@
 """Rig measurements on synthetic beds and signals with known answers: λ at fixed stations, the
-steady-state drift bound, the plate's sinkage zero, the bulk density under a track or a plate."""
+steady-state drift bound, a signal's wander along the track, the plate's sinkage zero, the bulk
+density under a track or a plate."""
 
 import math
 
 import numpy as np
 import pytest
 
-from tiresnow.rigs.measure import (detect_steady, plate_density, plate_first_contact, rut_at_stations, rut_height,
+from tiresnow.rigs.measure import (along_track_wander, detect_steady, plate_density, plate_first_contact, rut_at_stations, rut_height,
                                    station_window, steady_drift_tolerance, track_density, window_drift)
 
 R = 0.3  # tire radius [m]
@@ -77,6 +78,36 @@ def test_a_slow_drift_of_the_size_of_the_slip_effect_is_not_steady():
     assert detect_steady(t, drifting, 0.0, start=0.1, min_window=0.1, drift_tolerance=0.0035) is not None
     assert window_drift(t, drifting, 0.1) == pytest.approx(0.002, rel=0.1)
     assert steady_drift_tolerance(0.040, 0.007) == pytest.approx(0.0012)  # 3 % of the mean wins
+
+
+def test_along_track_wander_against_closed_forms():
+    """White noise of SD s about a constant: the residual SD is s and a window of n evenly spaced
+    samples has a least-squares drift |b| L with b ~ N(0, s^2 / sum (x - xbar)^2), so the drift
+    test passes with probability erf(k / sqrt 2) for a tolerance k s sqrt(12 (n - 1) / (n (n + 1)))
+    (k = 1: 0.683). A straight ramp of slope a: no residual, every window's drift a L."""
+    dx, window = 0.006, 0.3
+    x = np.arange(0.0, 180.0, dx)
+    s = 0.8e-3
+    noisy = 0.028 + np.random.default_rng(5).normal(0.0, s, len(x))
+    n = round(window / dx) + 1
+    tol = s * math.sqrt(12.0 * (n - 1) / (n * (n + 1)))  # k = 1: the SD of a window's drift
+    w = along_track_wander(x, noisy, x_from=0.0, window=window, drift_tolerance=tol, step=window)
+    assert w["windows"] == 599
+    assert w["sd"] == pytest.approx(s, rel=0.02)
+    assert w["mean"] == pytest.approx(0.028, abs=1e-4)
+    assert abs(w["trend"]) < 5 * s * math.sqrt(12.0 / len(x))  # 5 SE of the stretch's line
+    assert w["pass_fraction"] == pytest.approx(math.erf(1 / math.sqrt(2)), abs=0.06)  # 3 SE of 599 windows
+    assert w["median_drift"] == pytest.approx(0.6745 * tol, rel=0.15)  # the half-normal's median
+    ramp = 0.02 + 0.01 * x[x < 2.0]
+    r = along_track_wander(x[x < 2.0], ramp, x_from=0.35, window=window, drift_tolerance=0.0031, step=0.01)
+    assert r["sd"] == pytest.approx(0.0, abs=1e-12)
+    assert r["trend"] == pytest.approx(0.01 * (x[x < 2.0].max() - 0.35), rel=0.01)
+    assert r["median_drift"] == pytest.approx(0.01 * window, rel=0.03)  # L: first to last sample in the window
+    assert r["pass_fraction"] == 1.0  # 3.0 mm < 3.1 mm everywhere
+    assert along_track_wander(x[x < 2.0], ramp, x_from=0.35, window=window, drift_tolerance=0.0029,
+                              step=0.01)["pass_fraction"] == 0.0
+    with pytest.raises(ValueError, match="shorter than one window"):
+        along_track_wander(x[x < 2.0], ramp, x_from=1.8, window=window, drift_tolerance=0.001, step=0.01)
 
 
 def test_plate_zero_is_where_a_flat_plate_first_touches():

@@ -84,6 +84,37 @@ def window_drift(time, signal, t_start):
     return float(abs(slope) * (tt[-1] - tt[0]))
 
 
+def along_track_wander(x, signal, *, x_from, window, drift_tolerance, step):
+    """How a signal read along the track (a tire's sinkage against its position ``x``) varies
+    over ``x >= x_from`` [SI]: whether a run is steady by the drift test depends on where its
+    window falls when the signal wanders rather than settles.
+
+    Returns ``mean``, ``sd`` (the residual SD about the least-squares line over the stretch),
+    ``trend`` (the line's change over the stretch, signed), and for windows ``window`` long
+    starting at ``x_from``, ``x_from + step``, ... (each inside the stretch) ``windows`` (their
+    number), ``pass_fraction`` (the share whose drift, |slope| x length as in
+    :func:`window_drift`, is below ``drift_tolerance``), ``median_drift`` and ``max_drift``.
+    Raises ``ValueError`` when the stretch is shorter than one window."""
+    x = np.asarray(x, float)
+    signal = np.asarray(signal, float)
+    if not (window > 0 and step > 0 and drift_tolerance > 0):
+        raise ValueError("window, step and drift_tolerance must be > 0")
+    sel = (x >= x_from) & np.isfinite(signal) & np.isfinite(x)
+    xs, ss = x[sel], signal[sel]
+    if len(xs) < 3 or xs.max() - x_from < window:
+        raise ValueError(f"the stretch x >= {x_from:g} m is shorter than one window ({window:g} m)")
+    slope, icpt = np.polyfit(xs - xs.mean(), ss, 1)
+    resid = ss - (icpt + slope * (xs - xs.mean()))
+    starts = x_from + step * np.arange(int(np.floor((xs.max() - x_from - window) / step + 1e-9)) + 1)
+    drifts = np.empty(len(starts))
+    for k, lo in enumerate(starts):
+        w = (xs >= lo) & (xs <= lo + window)
+        drifts[k] = window_drift(xs[w], ss[w], lo)
+    return {"mean": float(ss.mean()), "sd": float(resid.std(ddof=2)), "trend": float(slope * (xs.max() - xs.min())),
+            "windows": int(len(drifts)), "pass_fraction": float(np.mean(drifts < drift_tolerance)),
+            "median_drift": float(np.median(drifts)), "max_drift": float(drifts.max())}
+
+
 def detect_steady(time, signal, reference, *, start, min_window, drift_tolerance, mean_signal=None,
                   mean_tolerance=0.03):
     """Earliest time t_s >= ``start`` from which the run is steady until its end, or None.
