@@ -84,7 +84,8 @@ def test_along_track_wander_against_closed_forms():
     """White noise of SD s about a constant: the residual SD is s and a window of n evenly spaced
     samples has a least-squares drift |b| L with b ~ N(0, s^2 / sum (x - xbar)^2), so the drift
     test passes with probability erf(k / sqrt 2) for a tolerance k s sqrt(12 (n - 1) / (n (n + 1)))
-    (k = 1: 0.683). A straight ramp of slope a: no residual, every window's drift a L."""
+    (k = 1: 0.683). A straight ramp of slope a over a span D: no residual about its line, an SD of
+    a D / sqrt 12 about its mean, every window's drift a L."""
     dx, window = 0.006, 0.3
     x = np.arange(0.0, 180.0, dx)
     s = 0.8e-3
@@ -93,14 +94,15 @@ def test_along_track_wander_against_closed_forms():
     tol = s * math.sqrt(12.0 * (n - 1) / (n * (n + 1)))  # k = 1: the SD of a window's drift
     w = along_track_wander(x, noisy, x_from=0.0, window=window, drift_tolerance=tol, step=window)
     assert w["windows"] == 599
-    assert w["sd"] == pytest.approx(s, rel=0.02)
+    assert w["sd"] == pytest.approx(s, rel=0.02) and w["residual_sd"] == pytest.approx(s, rel=0.02)
     assert w["mean"] == pytest.approx(0.028, abs=1e-4)
     assert abs(w["trend"]) < 5 * s * math.sqrt(12.0 / len(x))  # 5 SE of the stretch's line
     assert w["pass_fraction"] == pytest.approx(math.erf(1 / math.sqrt(2)), abs=0.06)  # 3 SE of 599 windows
     assert w["median_drift"] == pytest.approx(0.6745 * tol, rel=0.15)  # the half-normal's median
     ramp = 0.02 + 0.01 * x[x < 2.0]
     r = along_track_wander(x[x < 2.0], ramp, x_from=0.35, window=window, drift_tolerance=0.0031, step=0.01)
-    assert r["sd"] == pytest.approx(0.0, abs=1e-12)
+    assert r["residual_sd"] == pytest.approx(0.0, abs=1e-12)
+    assert r["sd"] == pytest.approx(0.01 * (x[x < 2.0].max() - 0.35) / math.sqrt(12), rel=0.02)  # a uniform spread
     assert r["trend"] == pytest.approx(0.01 * (x[x < 2.0].max() - 0.35), rel=0.01)
     assert r["median_drift"] == pytest.approx(0.01 * window, rel=0.03)  # L: first to last sample in the window
     assert r["pass_fraction"] == 1.0  # 3.0 mm < 3.1 mm everywhere

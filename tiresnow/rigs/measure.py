@@ -89,8 +89,8 @@ def along_track_wander(x, signal, *, x_from, window, drift_tolerance, step):
     over ``x >= x_from`` [SI]: whether a run is steady by the drift test depends on where its
     window falls when the signal wanders rather than settles.
 
-    Returns ``mean``, ``sd`` (the residual SD about the least-squares line over the stretch),
-    ``trend`` (the line's change over the stretch, signed), and for windows ``window`` long
+    Returns ``mean`` and ``sd`` (about the mean) over the stretch, ``residual_sd`` (about its
+    least-squares line), ``trend`` (the line's change over the stretch, signed), and for windows ``window`` long
     starting at ``x_from``, ``x_from + step``, ... (each inside the stretch) ``windows`` (their
     number), ``pass_fraction`` (the share whose drift, |slope| x length as in
     :func:`window_drift`, is below ``drift_tolerance``), ``median_drift`` and ``max_drift``.
@@ -110,7 +110,8 @@ def along_track_wander(x, signal, *, x_from, window, drift_tolerance, step):
     for k, lo in enumerate(starts):
         w = (xs >= lo) & (xs <= lo + window)
         drifts[k] = window_drift(xs[w], ss[w], lo)
-    return {"mean": float(ss.mean()), "sd": float(resid.std(ddof=2)), "trend": float(slope * (xs.max() - xs.min())),
+    return {"mean": float(ss.mean()), "sd": float(ss.std(ddof=1)), "residual_sd": float(resid.std(ddof=2)),
+            "trend": float(slope * (xs.max() - xs.min())),
             "windows": int(len(drifts)), "pass_fraction": float(np.mean(drifts < drift_tolerance)),
             "median_drift": float(np.median(drifts)), "max_drift": float(drifts.max())}
 
