@@ -6,8 +6,8 @@ workflow, or ``benchmarks/snow_scan.py --runs-dir``), takes the stretch from ``-
 drive on (metres from where the tire was dropped: it does not move along the bed before the
 drive), and prints per run: the stretch, the mean sinkage, its SD about the mean and about the
 stretch's least-squares line, that line's change, 0.1 m bin means, and for each ``--window`` the
-number of window positions (every ``--step`` metres), the share that pass the drift test at the run's own
-tolerance (``sinkage_drift_tolerance_m``), and the median and largest drift.
+number of window positions (every ``--step`` metres), the share that pass the drift test at the
+run's own tolerance (``sinkage_drift_tolerance_m``), and the median and largest drift.
 
     python benchmarks/sinkage_wander.py RUN_DIR [RUN_DIR ...] [--from 0.1] [--window 0.3 ...]
         [--step 0.01]
@@ -24,6 +24,7 @@ import numpy as np
 import pandas as pd
 
 from tiresnow.rigs.measure import along_track_wander
+
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -51,15 +52,16 @@ def main(argv=None):
         span = d[sel]
         if len(span) == 0:
             sys.exit(f"{run}: no samples past --from {args.x_from:g} m of drive")
-        bins = np.arange(args.x_from, span.max() + 1e-9, 0.1)
-        means = [np.nanmean(z[sel][(span >= b) & (span < b + 0.1)]) for b in bins if np.any((span >= b) & (span < b + 0.1))]
+        in_bin = [(span >= b) & (span < b + 0.1) for b in np.arange(args.x_from, span.max() + 1e-9, 0.1)]
+        means = [np.nanmean(z[sel][b]) for b in in_bin if b.any()]
         print(f"{run}: load {summary.get('load_N', float('nan')):g} N, slip {summary.get('slip', float('nan')):g}, "
               f"drive {args.x_from:.2f}-{span.max():.2f} m ({len(span)} samples), drift tolerance {tol * 1e3:.2f} mm; "
               f"the rig: steady {summary.get('steady')}, h0 {summary.get('sinkage_m', float('nan')) * 1e3:.1f} mm")
-        print(f"  0.1 m bins [mm]: " + " ".join(f"{m * 1e3:.1f}" for m in means))
+        print("  0.1 m bins [mm]: " + " ".join(f"{m * 1e3:.1f}" for m in means))
         for w in windows:
             try:
-                r = along_track_wander(d[sel], z[sel], x_from=args.x_from, window=w, drift_tolerance=tol, step=args.step)
+                r = along_track_wander(d[sel], z[sel], x_from=args.x_from, window=w, drift_tolerance=tol,
+                                       step=args.step)
             except ValueError as err:
                 print(f"  window {w:g} m: {err}")
                 continue
