@@ -283,7 +283,7 @@ def check_drop(path, meta: Mapping):
 
     name = "checkpoint"
     arrays = _open_npz(path, name, CHECKPOINT_REDO, ("format_version", "meta_json", "p_positions", "p_velocities",
-                                                     "p_radii", "s_time", "dt"))
+                                                     "p_radii", "s_step_count", "dt"))
     p = Path(path)
     if "format_version" not in arrays or "meta_json" not in arrays:
         held = "a bed file" if "positions" in arrays else "another .npz"
@@ -294,7 +294,7 @@ def check_drop(path, meta: Mapping):
     missing = [k for k in need if k not in arrays]
     if missing:
         raise ArtifactError(p, f"lacks {missing[0]!r} (an older or foreign checkpoint)", CHECKPOINT_REDO)
-    for key in ("p_positions", "p_velocities", "p_radii", "s_time", "dt"):
+    for key in ("p_positions", "p_velocities", "p_radii", "dt"):
         _finite_array(p, arrays, key, name, CHECKPOINT_REDO, arrays[key].ndim)
     try:
         checkpoint.check(p, dict(meta))

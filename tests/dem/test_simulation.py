@@ -60,6 +60,26 @@ def test_same_inputs_seed_and_chunks_give_bit_identical_results():
     assert np.array_equal(a.angular_velocities, b.angular_velocities)
 
 
+def test_observers_do_not_change_the_trajectory_of_a_driven_body_run():
+    # an observer splits the run into chunks; a disk on a velocity ramp and a load ramp, pressed
+    # into the pile, reads the clock every step: the clock (step x dt) must not depend on the split
+    def run(observe):
+        sim = _pile(n_chunks=2)
+        sim.add_body(dem.disk(0.02, 0.005, position=(0.03, 0.03, 0.066), mass=0.05,
+                              free=(False, False, True, False, False, False),
+                              velocity=([0.0, 0.04], [[0] * 6, [0.3, 0, 0, 0, 0, 0]]),
+                              load=([0.0, 0.04], [[0] * 6, [0, 0, -2.0, 0, 0, 0]])))
+        if observe:
+            sim.add_observer(lambda s: None, every=7)
+        sim.run(0.03)
+        return sim
+
+    a, b = run(False), run(True)
+    assert a.time == b.time == a.step_count * a.dt
+    assert np.array_equal(a.positions, b.positions)
+    assert np.array_equal(a.body(0).position, b.body(0).position)
+
+
 def test_observers_fire_on_schedule_and_progress_is_reported():
     from tiresnow.dem.observers import TimeSeriesProbe
 

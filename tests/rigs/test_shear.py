@@ -115,3 +115,11 @@ def test_momentum_and_vertical_balance(runs):
         # corrected area: sigma * A(u) is the normal force
         assert np.allclose(sh["normal_stress_Pa"] * sh["area_m2"], sh["normal_force_N"], rtol=1e-9)
         assert np.allclose(sh["area_m2"], s["box_width_m"] * (s["box_length_m"] - sh["shear_displacement_m"]), rtol=1e-9)
+
+
+def test_the_progress_line_does_not_change_the_run(runs, tmp_path):
+    """The progress line is one more observer, so another split of the run into chunks; the box
+    sheared with it is the box sheared without it, to the bit (the clock is step x dt)."""
+    cfg, bed, res = runs[0]
+    run_shear_test(cfg, bed, 20e3, tmp_path, progress=True)
+    pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "timeseries.csv"), res[20e3][1], check_exact=True)

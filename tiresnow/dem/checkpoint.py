@@ -4,9 +4,8 @@ so that a run can be continued elsewhere exactly (to the bit, for the same ``n_c
 A checkpoint holds every array the compiled step reads or carries from one step to the next:
 particle state and loads, Verlet lists with their contact histories and build positions, bonds
 (with their shear and moment state), body poses and velocities, the wall/body loads, and the
-counters and clocks (time, step, rebuilds, bonds broken or sintered), plus the step at which each
-updater and observer is next due (the run loop's chunk boundaries, which fix the floating-point sum of the
-clock). It does not hold what the caller rebuilds from its own inputs: materials, planes, body
+counters (step, rebuilds, bonds broken or sintered; the time is step × dt), plus the step at which
+each updater and observer is next due. It does not hold what the caller rebuilds from its own inputs: materials, planes, body
 specifications (shape, tables), observers themselves. :func:`restore` therefore loads into a
 simulation set up the same way, and refuses, in one line, a file of another format version, of
 another set-up (particle, plane, body, observer counts, time step) or whose ``meta`` (the
@@ -22,14 +21,15 @@ from pathlib import Path
 
 import numpy as np
 
-FORMAT_VERSION = 3  # 2: the sleeping grains' state (asleep, quiet); 3: quiet int32, the pair-step counters
+FORMAT_VERSION = 4  # 2: the sleeping grains' state (asleep, quiet); 3: quiet int32, the pair-step counters;
+#                    4: no stored time (it is step_count * dt)
 
 _PARTICLE = ("positions", "velocities", "angular_velocities", "forces", "torques", "external_forces", "radii",
              "masses", "materials_index", "fixed", "_pos_build", "asleep", "quiet")
 _BONDS = ("bonds_ij", "bonds_par", "bonds_state", "bonds_broken")
 _LISTS = ("start", "nbr", "hist", "rhist", "wstart", "wid", "whist", "wrhist")  # Lists' first 8 (the rest: map_bonds)
 _BODY = ("pos", "rot", "axis", "vel", "omega", "pos_build", "axis_build")
-_SCALARS = ("time", "step_count", "n_rebuilds", "bonds_broken_total", "bonds_sintered_total", "asleep_sphere_steps",
+_SCALARS = ("step_count", "n_rebuilds", "bonds_broken_total", "bonds_sintered_total", "asleep_sphere_steps",
             "pair_steps", "asleep_pair_steps")
 
 
@@ -112,7 +112,7 @@ def restore(path, sim, meta=None):
             sim._b[k] = z[f"b_{k}"].copy()
         for k in _SCALARS:
             v = z[f"s_{k}"]
-            setattr(sim, k, float(v) if k == "time" else int(v))
+            setattr(sim, k, int(v))
         sim._buffers()
         sim.wall_loads[:] = z["wall_loads"]
         dom = z["domain"]

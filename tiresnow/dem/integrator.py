@@ -180,12 +180,14 @@ def _body_displacement(b_pos, b_axis, b_pos_build, b_axis_build, b_geom):
 
 
 @njit(cache=True)
-def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
-    """Run ``nsteps`` velocity-Verlet steps from time ``t0`` (see module docstring).
+def advance(nsteps, step0, prm, P, W, B, BD, L, T, S, counters):
+    """Run ``nsteps`` velocity-Verlet steps from step ``step0``, time ``step0 * dt`` (see module
+    docstring). The time of step k is computed as ``k * dt``, one rounding, so a run split into
+    chunks (by observers or updaters) sees the same clock to the bit as an unsplit one.
 
     Records (:mod:`tiresnow.dem.state`): ``prm`` :class:`~tiresnow.dem.state.Params`, ``P``
     Particles, ``W`` Planes, ``B`` Bodies, ``BD`` Bonds, ``L`` Lists, ``T`` Table, ``S`` Scratch.
-    ``P.force, P.torque, S.wall_out`` must hold the loads at ``t0`` on entry and hold those at
+    ``P.force, P.torque, S.wall_out`` must hold the loads at the start time on entry and hold those at
     the end time on return. Returns the lists, rebuilt or not (a new
     :class:`~tiresnow.dem.state.Lists`). ``counters`` (int64, ``N_COUNTERS``): rebuilds, bonds broken,
     status, offending particle, steps completed, sphere-steps asleep, pair-list entries summed over
@@ -200,14 +202,14 @@ def advance(nsteps, t0, prm, P, W, B, BD, L, T, S, counters):
     disp2 = S.disp2
     bad = S.bad
     wall_out = S.wall_out
-    t = t0
+    t = step0 * dt
     for step in range(nsteps):
         _bodies_half_kick(t, half, gravity, B, wall_out, n_planes)
         _bodies_prescribe(t + half, B)
         _kick_drift(dt, gravity, pos, P.vel, P.omega, P.force, P.torque, P.inv_mass, P.inv_inertia,
                     P.asleep, P.pos_build, disp2)
         _bodies_drift(dt, B.pos, B.rot, B.vel, B.omega, B.axis)
-        t = t0 + (step + 1) * dt
+        t = (step0 + step + 1) * dt
         dmax = math.sqrt(disp2.max()) if disp2.shape[0] > 0 else 0.0
         if (2.0 * dmax > prm.skin
                 or dmax + _body_displacement(B.pos, B.axis, B.pos_build, B.axis_build, B.geom) > prm.body_skin):

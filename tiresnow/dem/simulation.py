@@ -132,7 +132,6 @@ class Simulation:
         if sleep is not None and not isinstance(sleep, SleepCriterion):
             raise TypeError("sleep: need a tiresnow.dem.sleep.SleepCriterion or None")
         self.sleep = sleep
-        self.time = 0.0
         self.step_count = 0
         self.n_rebuilds = 0
         self.bonds_broken_total = 0
@@ -342,6 +341,12 @@ class Simulation:
 
     def _check_dt(self, dt):
         _ts.check_timestep(dt, self.stable_timestep(), self.rayleigh_timestep(), self.sintering is not None)
+
+    @property
+    def time(self):
+        """Simulated time [s]: ``step_count * dt``, one rounding, so it does not depend on how the
+        run was split into chunks (observers, updaters, checkpoints)."""
+        return self.step_count * self._dt if self.step_count else 0.0
 
     @property
     def dt(self):
@@ -565,12 +570,11 @@ class Simulation:
         if self._needs_rebuild:
             self._ensure_lists()
         counters = np.zeros(_int.N_COUNTERS, dtype=np.int64)
-        self._lists = _int.advance(n, self.time, prm, self._particles(inv_mass, inv_inertia), self._planes(),
+        self._lists = _int.advance(n, self.step_count, prm, self._particles(inv_mass, inv_inertia), self._planes(),
                                    self._bodies(), self._bonds(), self._lists, self._table(), scratch, counters)
         dt = prm.dt
         done = int(counters[_int.C_STEPS])
         self.step_count += done
-        self.time += done * dt
         self.n_rebuilds += int(counters[_int.C_REBUILDS])
         self.bonds_broken_total += int(counters[_int.C_BROKEN])
         self.asleep_sphere_steps += int(counters[_int.C_ASLEEP])
