@@ -12,7 +12,7 @@ only the grain radius is changed. ``--configfile`` runs a preset (e.g. a compact
 ``--beds K`` repeats each resolution on K beds (seeds seed + k) and prints the means, their SDs and
 the change of the means with its standard error, for a snow whose bed-to-bed spread is not small
 against the change being measured. ``--jobs J`` runs the (resolution, bed) runs in J worker
-processes (spawned, one numba thread each; the same runs, in 1/J of the wall time on J free cores).
+processes (spawned, one numba thread each: the same runs, sharing J cores).
 
     python benchmarks/convergence.py [--fine 0.006] [--only plate|tire] [--configfile F ...]
         [--beds K] [--plate-load N] [--tire-load N] [--jobs J]

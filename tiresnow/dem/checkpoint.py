@@ -5,8 +5,8 @@ A checkpoint holds every array the compiled step reads or carries from one step 
 particle state and loads, Verlet lists with their contact histories and build positions, bonds
 (with their shear and moment state), body poses and velocities, the wall/body loads, and the
 counters (step, rebuilds, bonds broken or sintered; the time is step × dt), plus the step at which
-each updater and observer is next due. It does not hold what the caller rebuilds from its own inputs: materials, planes, body
-specifications (shape, tables), observers themselves. :func:`restore` therefore loads into a
+each updater and observer is next due. It does not hold what the caller rebuilds from its own
+inputs: materials, planes, body specifications (shape, tables), observers themselves. :func:`restore` therefore loads into a
 simulation set up the same way, and refuses, in one line, a file of another format version, of
 another set-up (particle, plane, body, observer counts, time step) or whose ``meta`` (the
 caller's own identification, e.g. a config hash) differs.

@@ -187,8 +187,8 @@ def advance(nsteps, step0, prm, P, W, B, BD, L, T, S, counters):
 
     Records (:mod:`tiresnow.dem.state`): ``prm`` :class:`~tiresnow.dem.state.Params`, ``P``
     Particles, ``W`` Planes, ``B`` Bodies, ``BD`` Bonds, ``L`` Lists, ``T`` Table, ``S`` Scratch.
-    ``P.force, P.torque, S.wall_out`` must hold the loads at the start time on entry and hold those at
-    the end time on return. Returns the lists, rebuilt or not (a new
+    ``P.force, P.torque, S.wall_out`` must hold the loads at the start time on entry and hold
+    those at the end time on return. Returns the lists, rebuilt or not (a new
     :class:`~tiresnow.dem.state.Lists`). ``counters`` (int64, ``N_COUNTERS``): rebuilds, bonds broken,
     status, offending particle, steps completed, sphere-steps asleep, pair-list entries summed over
     the steps, and those of them with both grains asleep (skipped by the force loop).
