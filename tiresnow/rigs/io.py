@@ -1,17 +1,55 @@
-"""Atomic run outputs: a file appears under its final name only once completely written."""
+"""Atomic run outputs: a file appears under its final name only once completely written.
+
+A temporary is ``.<name>.tmp-<pid>`` beside its file, ``<pid>`` its writer's process id, so a run
+removes only its own temporaries and those of dead processes (:func:`remove_stale_temporaries`);
+the run directory's lock (:mod:`tiresnow.rigs.runlock`) keeps any other writer out meanwhile."""
 
 from __future__ import annotations
 
 import json
 import math
 import os
+import re
 from pathlib import Path
 
 import pandas as pd
 
 
 def _tmp(path: Path) -> Path:
+    """This process's temporary for ``path``: ``.<name>.tmp-<pid>`` beside it."""
+    path = Path(path)
     return path.with_name(f".{path.name}.tmp-{os.getpid()}")
+
+
+_TMP_PID = re.compile(r"\.tmp-(\d+)$")
+
+
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` exists on this host (a process of another user counts)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def remove_stale_temporaries(out_dir) -> list[Path]:
+    """Remove the temporaries (``.*.tmp-<pid>``) in ``out_dir`` that are this process's or a dead
+    process's (a killed earlier attempt's); a live process's are left alone, and so is any name
+    without a pid. Returns the paths removed."""
+    removed = []
+    me = os.getpid()
+    for stale in Path(out_dir).glob(".*.tmp-*"):
+        m = _TMP_PID.search(stale.name)
+        if m is None:
+            continue
+        pid = int(m.group(1))
+        if pid == me or (pid > 0 and not _alive(pid)):
+            stale.unlink(missing_ok=True)
+            removed.append(stale)
+    return removed
 
 
 def write_csv(path, columns: dict):

@@ -119,6 +119,5 @@ def finish_run(out_dir, probe, columns, summary, title="", *, cfg=None, kind=Non
         sizes = {"recording_bytes": rrd.stat().st_size} if probe.recorder is not None and rrd.is_file() else {}
         summary["provenance"] = artifacts.provenance(
             kind, cfg, timeseries_sha256=artifacts.file_sha256(out_dir / "timeseries.csv"), **sizes)
-    for stale in out_dir.glob(".*.tmp-*"):  # a killed earlier attempt's temporaries (ours are renamed)
-        stale.unlink(missing_ok=True)
+    io.remove_stale_temporaries(out_dir)  # a killed earlier attempt's (ours are renamed); never a live writer's
     io.write_json(out_dir / "summary.json", summary)

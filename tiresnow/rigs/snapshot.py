@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .io import _tmp
 from .recording import _COLORMAPS, _DESCRIPTION, _UNITS, DEFAULT_COLOR_RANGES
 
 __all__ = ["body_outline", "section_mask", "snapshot_figure", "top_layer", "write_snapshot"]
@@ -178,7 +179,7 @@ def write_snapshot(path, positions, radii, reference_positions, *, dpi=80, **kwa
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig = snapshot_figure(positions, radii, reference_positions, **kwargs)
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    tmp = _tmp(path)  # .<name>.tmp-<pid>, the rigs' one naming (tiresnow.rigs.io)
     fig.savefig(tmp, dpi=dpi, format="png")
     os.replace(tmp, path)
     return path
