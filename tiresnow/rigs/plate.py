@@ -36,12 +36,12 @@ from __future__ import annotations
 
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 
 import tiresnow.dem as dem
 
+from . import runlock
 from .base import Base, add_bed
 from .measure import overlap_summary, plate_density, plate_first_contact
 from .probe import attach_probe, finish_run
@@ -117,9 +117,13 @@ def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric
     ``out_dir`` (atomically) and return the summary dict (SI; keys listed in the module docs)."""
     symmetric = plate_symmetric(cfg, symmetric)
     _validate(cfg, bed, radius_m, load_N, symmetric)
+    with runlock.hold_dir(out_dir) as out_dir:  # one writer per run directory, before any DEM work
+        return _plate_run(cfg, bed, radius_m, load_N, out_dir, progress, symmetric)
+
+
+def _plate_run(cfg, bed, radius_m, load_N, out_dir, progress, symmetric):
+    """:func:`run_plate_test`'s run, in its locked run directory."""
     p = cfg["plate_test"]
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
     wall0 = time.perf_counter()
     sim, plate, share = build_plate_simulation(cfg, bed, radius_m, load_N, symmetric)
     lx, ly = bed.size

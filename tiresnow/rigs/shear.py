@@ -49,12 +49,12 @@ from __future__ import annotations
 
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 
 import tiresnow.dem as dem
 
+from . import runlock
 from .probe import attach_probe, finish_run
 from .snow import SNOW, STEEL, SYMMETRY, _pack, attach_sintering, check_contacts, materials, simulation_options
 
@@ -172,8 +172,14 @@ def run_shear_test(cfg, bed, normal_stress_Pa, out_dir, progress=True):
     if abs(lx - s["box_length_m"]) > 1e-9 or abs(ly - s["box_width_m"]) > 1e-9:
         raise ValueError(f"the bed {bed.size} m is not the configured shear box "
                          f"({s['box_length_m']:g} x {s['box_width_m']:g} m)")
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    with runlock.hold_dir(out_dir) as out_dir:  # one writer per run directory, before any DEM work
+        return _shear_run(cfg, bed, normal_stress_Pa, out_dir, progress)
+
+
+def _shear_run(cfg, bed, normal_stress_Pa, out_dir, progress):
+    """:func:`run_shear_test`'s run, in its locked run directory."""
+    s = cfg["shear_test"]
+    lx, ly = bed.size
     wall0 = time.perf_counter()
     sim, ids = build_shear_simulation(cfg, bed, normal_stress_Pa)
     zs, t0, lid = ids["shear_plane_m"], ids["shear_start_s"], ids["lid"]

@@ -81,6 +81,7 @@ import tiresnow.dem as dem
 from tiresnow.config import config_hash
 from tiresnow.dem import checkpoint
 
+from . import runlock
 from .measure import (bed_motion, detect_steady, overlap_summary, rut_at_stations, rut_height, station_window,
                       steady_drift_tolerance, track_density, window_drift)
 from .base import Base, add_bed
@@ -318,6 +319,12 @@ def drop_tire(cfg, bed, load_N, repeat, path, progress=True, rigid_bed=False, sy
     every slip's :func:`run_tire_test` of this (load, repeat). Returns the number of steps run."""
     symmetric = tire_symmetric(cfg, symmetric)
     _validate(cfg, bed, load_N, 0.0, symmetric)
+    with runlock.hold_file(path) as path:  # one writer per checkpoint (.<name>.lock), before any DEM work
+        return _drop(cfg, bed, load_N, repeat, path, progress, rigid_bed, symmetric)
+
+
+def _drop(cfg, bed, load_N, repeat, path, progress, rigid_bed, symmetric):
+    """:func:`drop_tire`'s drop, its checkpoint locked."""
     sim, tire, share = build_tire_simulation(cfg, bed, load_N, 0.0, rigid_bed=rigid_bed, symmetric=symmetric)
     quantities, _ = _quantities(cfg, bed, sim, tire, share)
     quiet = dict(cfg, recording=dict(cfg["recording"], enabled=False))
@@ -373,11 +380,15 @@ def run_tire_test(cfg, bed, load_N, slip, repeat, out_dir, progress=True, rigid_
     from instead of dropping the tire again; the result is the same to the bit (same threads)."""
     symmetric = tire_symmetric(cfg, symmetric)
     _validate(cfg, bed, load_N, slip, symmetric)
-    t = cfg["tire_test"]
     if drop is not None:  # refuse a checkpoint of another run before anything is built or written
         checkpoint.check(drop, drop_meta(cfg, bed, load_N, repeat, rigid_bed, symmetric))
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    with runlock.hold_dir(out_dir) as out_dir:  # one writer per run directory, before any DEM work
+        return _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symmetric, drop)
+
+
+def _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symmetric, drop):
+    """:func:`run_tire_test`'s run, in its locked run directory."""
+    t = cfg["tire_test"]
     wall0 = time.perf_counter()
     sim, tire, share = build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=rigid_bed, symmetric=symmetric)
     packed = sim.positions.copy()  # the bed before the tire came, for the track's densification
