@@ -110,6 +110,8 @@ def logged(snakemake):
                 refuse(snakemake, err, logger)
             if _is_study_stop(err):
                 stop(snakemake, str(err), logger)
+            if _is_busy(err):
+                stop(snakemake, str(err), logger, delete_outputs=False)
             raise
         return
     Path(log).parent.mkdir(parents=True, exist_ok=True)
@@ -128,6 +130,8 @@ def logged(snakemake):
                 refuse(snakemake, err, logger)
             if _is_study_stop(err):
                 stop(snakemake, str(err), logger)
+            if _is_busy(err):
+                stop(snakemake, str(err), logger, delete_outputs=False)
             logger.exception("rule %s failed", snakemake.rule)
             raise
         finally:
@@ -137,7 +141,8 @@ def logged(snakemake):
 # ------------------------------------------------------------------- damaged and foreign inputs
 
 DEBUG = os.environ.get("TIRESNOW_DEBUG", "") not in ("", "0")
-"""TIRESNOW_DEBUG=1: a refused file (or a study stop) fails the job with the full traceback."""
+"""TIRESNOW_DEBUG=1: a refused file (or a study stop, or a run directory another job holds) fails
+the job with the full traceback."""
 
 
 def _is_refusal(err) -> bool:
@@ -152,11 +157,18 @@ def _is_study_stop(err) -> bool:
     return isinstance(err, NoSteadyRunError) and not DEBUG
 
 
-def stop(snakemake, line, logger):
+def _is_busy(err) -> bool:
+    runlock = sys.modules.get("tiresnow.rigs.runlock")  # not loaded: not a lock refusal (and no rigs import)
+    return runlock is not None and isinstance(err, runlock.RunLockedError) and not DEBUG
+
+
+def stop(snakemake, line, logger, delete_outputs=True):
     """Fail the job on one line: in the rule's log and on stderr, this job's outputs deleted, exit
-    status 1, no traceback. For a refused input (:func:`refuse`) and for a study whose DEM runs
-    leave nothing to analyse (:class:`tiresnow.analysis.tables.NoSteadyRunError`)."""
-    for out in snakemake.output:
+    status 1, no traceback. For a refused input (:func:`refuse`), for a study whose DEM runs
+    leave nothing to analyse (:class:`tiresnow.analysis.tables.NoSteadyRunError`), and, keeping
+    the outputs (they are the other writer's), for a run directory another live job holds
+    (:class:`tiresnow.rigs.runlock.RunLockedError`)."""
+    for out in snakemake.output if delete_outputs else ():
         with contextlib.suppress(OSError):
             os.unlink(str(out))
     logger.error("%s", line)
