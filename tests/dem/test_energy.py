@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import tiresnow.dem as dem
-from tiresnow.dem.quantities import hertz_energy, total_energy
+from tiresnow.dem.quantities import hertz_energy, kinetic_energy, total_energy
 
 
 def test_frictionless_elastic_bouncing_conserves_energy():
@@ -39,7 +39,9 @@ def test_frictionless_elastic_bouncing_conserves_energy():
 
 def test_damped_frictional_pile_never_gains_energy():
     """A heap of frictional, damped, cohesive, rolling-resisted spheres settling on a floor:
-    E(t) never rises (a wrong sign in a tangential or rolling dashpot would make it grow)."""
+    E(t) never rises (a wrong sign in a tangential or rolling dashpot would make it grow), and the
+    heap does settle: after 0.1 s its kinetic energy is under 2 % of the initial (measured 0.8 %
+    for both rolling models; with the dashpots gone, friction alone leaves 6-8 %)."""
     m = dem.Material(young_modulus=1e7, restitution=0.5, friction=0.5, rolling_friction=0.1,
                      cohesion_energy_density=2e4)
     rng = np.random.default_rng(1)
@@ -53,11 +55,18 @@ def test_damped_frictional_pile_never_gains_energy():
         for p, n in (((0, 0, 0), (0, 0, 1)), ((0, 0, 0), (1, 0, 0)), ((0.0525, 0, 0), (-1, 0, 0)),
                      ((0, 0, 0), (0, 1, 0)), ((0, 0.0525, 0), (0, -1, 0))):
             sim.add_plane(p, n)
-        energies = []
-        sim.add_observer(lambda s: energies.append(total_energy(s)), every=20)
+        energies, kinetic = [], []
+
+        def probe(s):
+            energies.append(total_energy(s))
+            kinetic.append(kinetic_energy(s))
+
+        sim.add_observer(probe, every=20)
         sim.run(0.1)
         e = np.asarray(energies)
         rises = np.diff(e)
         # sampling the Hertz energy at discrete steps is accurate to ~1e-4 of the scale
         assert rises.max() < 1e-3 * (e[0] - e[-1]), model
-        assert e[-1] < 0.2 * e[0] + 0.8 * e[-1]
+        # the dashpots dissipate: never rising is not enough (energy kept by undamped contacts
+        # does not rise either); 2 % lies between 0.8 % (damped) and 6-8 % (beta = 0)
+        assert kinetic[-1] < 0.02 * kinetic[0], (model, kinetic[-1] / kinetic[0])
