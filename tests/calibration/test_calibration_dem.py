@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-pytest.importorskip("skopt")
+pytest.importorskip("bayes_opt")
 
 from tiresnow.calibration import local_fit, new_state, parameters_from_config, run_search, target_from_config  # noqa: E402
 from tiresnow.calibration.evaluate import calibration_rig_config, run_evaluation  # noqa: E402

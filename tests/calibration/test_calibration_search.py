@@ -15,7 +15,7 @@ import math
 import numpy as np
 import pytest
 
-pytest.importorskip("skopt")
+pytest.importorskip("bayes_opt")
 
 from tiresnow.calibration import (  # noqa: E402
     Parameter, ask, bekker_sinkage, best, local_fit, misfit, new_state, progress_line, round_sizes, run_search, tell,

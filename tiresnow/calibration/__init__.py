@@ -7,7 +7,7 @@
 - :mod:`~tiresnow.calibration.interval`    sensitivities and intervals from the evaluations near the best
 - :mod:`~tiresnow.calibration.report`      the preset overlay, the fit report, the figure
 
-The optimiser (scikit-optimize) is the optional extra ``calibrate``: ``pip install -e ".[calibrate]"``.
+The optimiser (bayesian-optimization) is the optional extra ``calibrate``: ``pip install -e ".[calibrate]"``.
 The workflow stage is ``snakemake --cores 2 calibrate_snow`` (workflow/rules/snow_calibration.smk).
 """
 

@@ -1,11 +1,13 @@
 """The search: Bayesian optimisation (a Gaussian-process surrogate) over the moving parameters,
 in rounds of ``batch`` evaluations, with its whole state a plain JSON-ready dict.
 
-Optimiser: ``skopt.Optimizer`` (scikit-optimize): a GP surrogate with a fitted white-noise term
-(DEM plate sinkage is noisy at grain scale), expected improvement, and ``ask(n_points=q)`` with the
-constant-liar strategy for a batch of q points evaluated in parallel; the first ``initial``
-points are a Latin hypercube; the last evaluation is a Gauss-Newton polish step (:func:`ask`). The state is the evaluations themselves (parameter values, misfit,
-the response): :func:`ask` rebuilds the optimiser from them (``tell`` them all, same seed), so a
+Optimiser: ``bayes_opt`` (bayesian-optimization, maintained; numpy, scipy and scikit-learn only): a
+GP surrogate (scikit-learn's, Matern 5/2 with a fitted white-noise term: DEM plate sinkage is noisy
+at grain scale) over the parameters' unit cube (log or linear in the bounds), expected improvement,
+and its constant-liar acquisition for a batch of q points evaluated in parallel; the first
+``initial`` points are a Latin hypercube (scipy's, seeded); the last evaluation is a Gauss-Newton
+polish step (:func:`ask`). The state is the evaluations themselves (parameter values, misfit, the
+response): :func:`ask` rebuilds the optimiser from them (registers them all, same seed), so a
 search resumes from its saved state file, and nothing of the optimiser's internals is stored.
 
 Misfit of one evaluation (:func:`misfit`): the root mean square of the log errors
@@ -81,28 +83,45 @@ def _params(state):
     return [Parameter(**p) for p in state["parameters"]]
 
 
-def _optimizer(state):
-    try:
-        from skopt import Optimizer
-        from skopt.space import Real
-        from skopt.utils import cook_estimator
-    except ImportError:
-        raise RuntimeError("the calibration's optimiser needs scikit-optimize: python -m pip install -e \".[calibrate]\"") from None
+def _units(state, values) -> list[float]:
+    return [min(max(p.to_unit(values[p.key]), 0.0), 1.0) for p in _params(state)]
 
-    space = [Real(p.low, p.high, prior="log-uniform" if p.log else "uniform", name=p.key) for p in _params(state)]
-    # skopt's own GP (Matern 5/2 + white noise, normalised y), one hyper-parameter start per fit; the
-    # acquisition maximised over 5000 random candidates: the optimiser's cost stays well below a
-    # second per round, against minutes per DEM evaluation
-    gp = cook_estimator("GP", space=space, random_state=state["seed"], noise="gaussian", n_restarts_optimizer=0)
-    opt = Optimizer(space, base_estimator=gp, n_initial_points=state["initial"], initial_point_generator="lhs",
-                    acq_func="EI", acq_optimizer="sampling", random_state=state["seed"],
-                    acq_optimizer_kwargs={"n_points": 5000})
-    done = state["evaluations"]
-    if done:
+
+def _propose(state, n: int) -> list[dict]:
+    """The next ``n`` points of the search (before the polish step): the rest of the Latin
+    hypercube while it lasts, then the GP's, each batch by the constant liar (the points already
+    proposed in the round are told as the worst misfit seen, so the next one goes elsewhere)."""
+    try:
+        from bayes_opt import BayesianOptimization, acquisition
+    except ImportError:
+        raise RuntimeError("the calibration's optimiser needs bayesian-optimization: python -m pip install -e \".[calibrate]\"") from None
+    from scipy.stats import qmc
+    from sklearn.gaussian_process.kernels import ConstantKernel, Matern, WhiteKernel
+
+    params, done, seed = _params(state), state["evaluations"], state["seed"]
+    d = len(params)
+    lhs = qmc.LatinHypercube(d=d, seed=seed).random(state["initial"])
+    units = [list(u) for u in lhs[len(done):len(done) + n]]
+    if len(units) < n:
+        names = [f"u{i}" for i in range(d)]
+        # expected improvement on -misfit (bayes_opt maximises); its acquisition maximised over
+        # 10 000 random points and 10 L-BFGS-B starts: well below a second per round, against
+        # minutes per DEM evaluation
+        liar = acquisition.ConstantLiar(acquisition.ExpectedImprovement(xi=0.01), strategy="max")
+        opt = BayesianOptimization(f=None, pbounds={k: (0.0, 1.0) for k in names}, acquisition_function=liar,
+                                   random_state=seed, verbose=0, allow_duplicate_points=True)
+        opt.set_gp_params(kernel=ConstantKernel(1.0, (1e-2, 1e3))
+                          * Matern(length_scale=np.ones(d), length_scale_bounds=(1e-2, 1e2), nu=2.5)
+                          + WhiteKernel(1e-2, (1e-6, 1.0)), alpha=1e-10, n_restarts_optimizer=0)
+        for e, m in zip(done, told_misfits(done)):
+            opt.register(dict(zip(names, _units(state, e["values"]))), -m)
+        liar.dummies.extend(np.asarray(u) for u in units)  # this round's Latin-hypercube points: lies too
         with warnings.catch_warnings():  # the GP's kernel bounds warn on tiny or repeated data
             warnings.simplefilter("ignore")
-            opt.tell([[e["values"][p.key] for p in _params(state)] for e in done], told_misfits(done))
-    return opt
+            while len(units) < n:  # (nothing told yet: bayes_opt draws at random)
+                x = opt.suggest()
+                units.append([x[k] for k in names])
+    return [{p.key: float(p.from_unit(u)) for p, u in zip(params, row)} for row in units]
 
 
 def ask(state, n: int | None = None, polish_step: bool | None = None) -> list[dict]:
@@ -129,12 +148,7 @@ def ask(state, n: int | None = None, polish_step: bool | None = None) -> list[di
     n = state["batch"] if n is None else n
     if n <= 0:
         return []
-    opt = _optimizer(state)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        xs = opt.ask(n_points=n, strategy="cl_min") if n > 1 else [opt.ask()]
-    keys = [p.key for p in _params(state)]
-    return [{k: float(v) for k, v in zip(keys, x)} for x in xs]
+    return _propose(state, n)
 
 
 def _polish_point(state):
