@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import sys
 
 import numpy as np
 
-__all__ = ["TimeSeriesProbe", "ProgressLine"]
+__all__ = ["TimeSeriesProbe", "ProgressLine", "ProgressBar", "progress_observer", "progress_bars"]
 
 
 class TimeSeriesProbe:
@@ -40,3 +41,62 @@ class ProgressLine:
         eta = (total - done) / rate if rate > 0 else float("nan")
         print(f"{self.label}  t={sim.time:.4f} s sim  wall={wall:.1f} s  ETA {eta:.1f} s  "
               f"({rate * sim.n_particles:.3g} particle-steps/s)", file=self.stream, flush=True)
+
+
+class ProgressBar:
+    """A tqdm bar (a terminal's progress): steps done against ``duration_s`` of simulated time,
+    with tqdm's rate and ETA and the simulated time. ``duration_s`` is the run's planned length
+    (a plate run may stop earlier, at equilibrium; its unload step runs on past it: the bar's
+    total then grows). tqdm is imported on the first call only."""
+
+    def __init__(self, label="dem", duration_s=None, stream=None):
+        self.label, self.duration_s = label, duration_s
+        self.stream = stream or sys.stderr
+        self.bar = None
+
+    def __call__(self, sim):
+        n, self.sim = sim.step_count, sim
+        if self.bar is None:
+            from tqdm import tqdm
+
+            total = max(n, round(self.duration_s / sim.dt)) if self.duration_s else None
+            self.bar = tqdm(total=total, initial=n, desc=self.label, unit="step", file=self.stream,
+                            dynamic_ncols=True, mininterval=0.5)
+            _OPEN_BARS.append(self)
+        if self.bar.total is not None and n > self.bar.total:
+            self.bar.total = n
+        self.bar.set_postfix_str(f"t={sim.time:.4f} s sim", refresh=False)
+        self.bar.update(n - self.bar.n)
+
+    def close(self):
+        """Show the steps done at the end (past the last call) and leave the bar on the screen."""
+        if self.bar is not None:
+            n = self.sim.step_count
+            self.bar.total = max(self.bar.total or 0, n) or None
+            self.bar.set_postfix_str(f"t={self.sim.time:.4f} s sim", refresh=False)
+            self.bar.update(n - self.bar.n)
+            self.bar.close()
+            self.bar = None
+
+
+_BARS = [False]  # set by progress_bars()
+_OPEN_BARS: list = []
+
+
+def progress_observer(label, duration_s=None, stream=None):
+    """The rigs' progress observer: a :class:`ProgressBar` inside :func:`progress_bars`, else
+    (the workflow's logs, pipes) a :class:`ProgressLine`, whose line format log readers parse."""
+    return ProgressBar(label, duration_s, stream) if _BARS[0] else ProgressLine(label, stream)
+
+
+@contextlib.contextmanager
+def progress_bars(enabled=True):
+    """Within, :func:`progress_observer` gives progress bars (``tiresnow plate/tire`` on a
+    terminal); on leaving, the bars opened are closed."""
+    before, _BARS[0] = _BARS[0], bool(enabled)
+    try:
+        yield
+    finally:
+        _BARS[0] = before
+        while _OPEN_BARS:
+            _OPEN_BARS.pop().close()

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tiresnow.dem.observers import ProgressLine, TimeSeriesProbe
+from tiresnow.dem.observers import TimeSeriesProbe, progress_observer
 
 from . import io
 from .meshes import rounded_cylinder_mesh
@@ -72,7 +72,8 @@ def probe_interval_steps(cfg, dt):
 def attach_probe(sim, cfg, out_dir, quantities, *, duration_s, body, body_name, color, label=None):
     """Register a :class:`RigProbe` on ``sim`` every ``dem.output_interval_s`` (recording into a
     temporary ``recording.rrd`` of ``out_dir``) and, with a ``label``, a progress line every
-    0.05 s of simulated time. Returns ``(probe, every)``, ``every`` the probe's step interval."""
+    0.05 s of simulated time (a bar inside :func:`tiresnow.dem.observers.progress_bars`).
+    Returns ``(probe, every)``, ``every`` the probe's step interval."""
     tmp, final = io.recording_paths(out_dir)
     probe = RigProbe(quantities, make_recorder(cfg, tmp, duration_s), body=body, body_name=body_name)
     probe.color_by = cfg["recording"]["color_by"]
@@ -82,7 +83,7 @@ def attach_probe(sim, cfg, out_dir, quantities, *, duration_s, body, body_name, 
     every = probe_interval_steps(cfg, sim.dt)
     sim.add_observer(probe, every=every)
     if label:
-        sim.add_observer(ProgressLine(label), every=max(every, int(0.05 / sim.dt)))
+        sim.add_observer(progress_observer(label, duration_s), every=max(every, int(0.05 / sim.dt)))
     return probe, every
 
 
