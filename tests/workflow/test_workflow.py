@@ -158,7 +158,7 @@ def test_synthetic_study_outputs_are_consistent(synthetic_study):
     controls = pd.read_csv(r / "tire" / "controls.csv")
     assert len(controls) == 1 and controls["bed_depth_deep_m"].iloc[0] == 0.24
     fit = json.loads((r / "calibration" / "bekker.json").read_text())["fit"]
-    assert all(isinstance(fit[k], float) for k in ("k_c", "k_phi", "n"))
+    assert all(isinstance(fit[k], float) and math.isfinite(fit[k]) for k in ("k_c", "k_phi", "n")), fit  # NaN: a float
     card = json.loads((r / "export" / "model_card.json").read_text())
     assert card["run"] == "synthetic" and len(card["config_hash"]) == 64
     assert card["sinkage_quadratic"] is not None  # 3 x 3 levels: the quadratic surface is identified
@@ -169,7 +169,14 @@ def test_synthetic_study_outputs_are_consistent(synthetic_study):
     assert (lookup[ci].isna().any(axis=1) == (lookup["n_runs"] < 2)).all()  # no interval from one run
     grid = pd.read_csv(r / "export" / "lookup_grid.csv")
     assert len(grid) == 4 * 3 and grid.notna().all().all()
-    assert set(card["models"]["fit_for_use"]) | set(card["models"]["not_fit_for_use"])
+    # every model of the comparison is judged on both quantities, once: fit or not fit, never both;
+    # on this data only the theoretical model's sinkage (epsilon set at the median cell) stays
+    # within the 25 % threshold in every cell (max 21 %; the others' are off by 3-6x), and no
+    # model's own motion resistance does (the closest, the improved one's, is off by up to 57 %)
+    fit_ok, fit_not = set(card["models"]["fit_for_use"]), set(card["models"]["not_fit_for_use"])
+    assert fit_ok | fit_not == {f"{m}:{q}" for m in ("empirical", "classical", "theoretical", "improved")
+                                for q in ("sinkage_m", "motion_resistance_N")}, card["models"]
+    assert not fit_ok & fit_not and fit_ok == {"theoretical:sinkage_m"}, card["models"]
     assert len(pd.read_csv(r / "analysis" / "rigid_mode.csv")) == 9
     summary = (r / "summary.md").read_text()
     assert "23.4 mm" in summary and "17 of 18 reached steady state" in summary
@@ -182,8 +189,12 @@ def test_synthetic_study_outputs_are_consistent(synthetic_study):
     curves = pd.read_csv(r / "analysis" / "traction_curves.csv")
     assert set(curves["source"]) == {"dem", "wong_reece", "wong_reece_snow", "brush"}
     assert (curves.loc[curves["source"] == "dem", "extrapolated"] == False).all()  # noqa: E712
-    assert json.loads((r / "analysis" / "rear_arc.json").read_text())["supported_model"] in ("classical", "improved",
-                                                                                             "unloading")
+    # the rear arc the DEM supports: the smallest mean |error| of the motion resistance, here the
+    # classical one (0.852 against the unloading arc's 0.855 and the improved one's 0.942)
+    rear = json.loads((r / "analysis" / "rear_arc.json").read_text())
+    errs = rear["mean_abs_rel_error_motion_resistance"]
+    assert set(errs) == {"classical", "improved", "unloading"} and all(map(math.isfinite, errs.values())), errs
+    assert rear["supported_model"] == min(errs, key=errs.get) == "classical", rear
     assert "rear_arc" in card and "shear" in card
     assert "## Shear box and traction against slip" in summary
     for name in ("shear_curves", "traction_vs_slip", "tire_forces_vs_slip", "kinematics", "rear_arc", "unloading_modulus"):
