@@ -1,7 +1,13 @@
 """Command line: bad arguments give one line on stderr and exit code 2, before any DEM work."""
 
+import io
+import os
+import re
+from pathlib import Path
+
 import pytest
 
+from tiresnow import rigs
 from tiresnow.cli import main
 
 
@@ -40,13 +46,15 @@ def test_a_damaged_or_foreign_bed_exits_2_with_one_line(capsys, tmp_path, monkey
     monkeypatch.chdir(tmp_path)
     bed = write_bed(tmp_path / "tire_rep0.npz")
     err = _one_line_exit_2(["plate", "--radius", "0.1", "--load", "1000", "--out", "x", "--bed", str(bed)], capsys)
-    assert err.endswith("tire_rep0.npz: a tire bed, this needs a plate bed; give a plate bed (results/<run>/beds/plate_*.npz)")
+    assert f"--bed {bed}: a tire bed, this needs a plate bed; a bed is a .npz the workflow's pack rules write " \
+           "(results/<run>/beds/plate_*.npz): make one with `snakemake --cores 2 results/<run>/beds/plate_standard.npz`" in err
     truncate(bed)
     err = _one_line_exit_2(["tire", "--load", "3000", "--slip", "0.1", "--out", "x", "--bed", str(bed)], capsys)
-    assert err == f"tiresnow: error: {bed}: not a complete bed file (truncated zip); delete it and rerun to repack it"
+    assert err.startswith(f"tiresnow: error: --bed {bed}: not a complete bed file (truncated zip); a bed is a .npz")
+    assert err.endswith("or leave out --bed to pack one") and "delete" not in err  # the user's file, not the workflow's
     write_bed(bed, OTHER)
     err = _one_line_exit_2(["tire", "--load", "3000", "--slip", "0.1", "--out", "x", "--bed", str(bed)], capsys)
-    assert "made with snow config" in err
+    assert "made with snow config" in err and "delete" not in err
     assert not (tmp_path / "x").exists()
 
 
@@ -60,3 +68,124 @@ def test_view_refuses_a_damaged_run_with_one_line(capsys, tmp_path):
     (run / "summary.json").write_text('{"load_N": 3000.0,\n "slip"')
     err = _one_line_exit_2(["view", str(run)], capsys)
     assert "summary.json: not a complete run summary (JSON cut short" in err
+
+
+# ------------------------------------------------------------------ the refusal corpus (issue #35)
+
+T = ["tire", "--load", "3000", "--slip", "0.1"]
+P = ["plate", "--radius", "0.1", "--load", "3000"]
+A_BED = "a bed is a .npz the workflow's pack rules write (results/<run>/beds/"
+ROOT = os.geteuid() == 0  # root writes and reads past any mode bits: those cases need another user
+
+CORPUS = [
+    # --out
+    (T + ["--out", "afile"], "--out afile: an existing file, not a directory"),
+    (P + ["--out", "afile"], "--out afile: an existing file, not a directory"),
+    (T + ["--out", "run_summary"], "--out run_summary: already holds a run (summary.json); give a new or empty "
+                                   "directory, or add --force"),
+    (T + ["--out", "run_series"], "already holds a run (timeseries.csv)"),
+    (P + ["--out", "run_rrd"], "already holds a run (recording.rrd)"),
+    (T + ["--out", "afile/run"], "--out afile/run: cannot be created, "),
+    (T + ["--out", "afile/deeper/run"], "afile is a file, not a directory"),
+    pytest.param(T + ["--out", "readonly/run"], "--out readonly/run: cannot be created, ",
+                 marks=pytest.mark.skipif(ROOT, reason="root writes into a mode-0555 directory")),
+    # --config
+    (T + ["--out", "x", "--config", "cfgdir"], "--config cfgdir: a directory, not a YAML config file"),
+    (T + ["--out", "x", "--config", "empty.yaml"], "--config empty.yaml: an empty file; a config holds YAML keys"),
+    (T + ["--out", "x", "--config", "comments.yaml"], "--config comments.yaml: no keys (only comments"),
+    (T + ["--out", "x", "--config", "binary.yaml"], "--config binary.yaml: not a text file"),
+    (T + ["--out", "x", "--config", "missing.yaml"], "--config missing.yaml: no such file"),
+    pytest.param(T + ["--out", "x", "--config", "/proc/self/mem"], "--config /proc/self/mem: cannot read it (",
+                 marks=pytest.mark.skipif(not Path("/proc/self/mem").is_file(), reason="Linux /proc"),
+                 id="unreadable-config-even-for-root"),  # a regular file whose read fails (EIO) for anyone
+    pytest.param(T + ["--out", "x", "--config", "noread.yaml"], "--config noread.yaml: cannot read it (Permission denied)",
+                 marks=pytest.mark.skipif(ROOT, reason="root reads a mode-000 file")),
+    # --bed: says what a bed is and how to make one, never to delete the user's file
+    (P + ["--out", "x", "--bed", "afile"], f"--bed afile: an empty file (0 bytes), not a bed file; {A_BED}plate_*.npz)"),
+    (T + ["--out", "x", "--bed", "notes.npz"], f"--bed notes.npz: not a bed file (it holds text, not a .npz archive); {A_BED}tire_rep*.npz)"),
+    (T + ["--out", "x", "--bed", "cfgdir"], f"--bed cfgdir: a directory, not a bed file; {A_BED}tire_rep*.npz)"),
+    (T + ["--out", "x", "--bed", "nobed.npz"], "--bed nobed.npz: no such file; a bed is a .npz"),
+    (T + ["--out", "x", "--bed", "notes.npz"], "`snakemake --cores 2 results/<run>/beds/tire_rep0.npz` under the same config, "
+                                               "or leave out --bed to pack one"),
+    # numbers: non-finite named as such
+    (["tire", "--load", "inf", "--slip", "0.1", "--out", "x"], "--load must be a finite number, got 'inf'"),
+    (["tire", "--load", "nan", "--slip", "0.1", "--out", "x"], "--load must be a finite number, got 'nan'"),
+    (["plate", "--radius", "inf", "--load", "3000", "--out", "x"], "--radius must be a finite number, got 'inf'"),
+    (["plate", "--radius", "0.1", "--load=-inf", "--out", "x"], "--load must be a finite number, got '-inf'"),
+    (["tire", "--load", "3000", "--slip", "nan", "--out", "x"], "--slip must be a finite number, got 'nan'"),
+    (["tire", "--load", "3000", "--slip", "inf", "--out", "x"], "--slip must be a finite number, got 'inf'"),
+    (["tire", "--load", "0", "--slip", "0.1", "--out", "x"], "--load must be > 0, got '0'"),
+    # view (unchanged)
+    (["view", "nothere"], "nothere is neither an .rrd file nor a run directory"),
+]
+
+
+@pytest.fixture
+def workdir(tmp_path, monkeypatch):
+    """A directory of bad inputs, and the DEM's entry points replaced by a tripwire."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_bytes(b"")
+    for name, output in (("run_summary", "summary.json"), ("run_series", "timeseries.csv"), ("run_rrd", "recording.rrd")):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / output).write_text("x")
+    (tmp_path / "cfgdir").mkdir()
+    (tmp_path / "empty.yaml").write_bytes(b"")
+    (tmp_path / "comments.yaml").write_text("# snow:\n#   particle_radius_m: 0.006\n\n")
+    (tmp_path / "binary.yaml").write_bytes(b"\xff\xfe\x00snow")
+    (tmp_path / "noread.yaml").write_text("run: x\n")
+    (tmp_path / "noread.yaml").chmod(0)
+    (tmp_path / "readonly").mkdir(mode=0o555)
+    (tmp_path / "notes.npz").write_text("my notes, not a bed\n")
+
+    def tripwire(*args, **kwargs):
+        raise AssertionError("DEM work started before the arguments were checked")
+
+    for name in ("make_tire_bed", "make_plate_bed", "run_plate_test", "run_tire_test"):
+        monkeypatch.setattr(rigs, name, tripwire)
+    yield tmp_path
+    (tmp_path / "readonly").chmod(0o755)
+
+
+@pytest.mark.parametrize("argv, fragment", CORPUS)
+def test_refused_in_one_line_exit_2_before_any_work(argv, fragment, workdir, capsys):
+    with pytest.raises(SystemExit) as exc:
+        raise SystemExit(main(argv))
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1 and err.count("\n") == 1, err
+    assert lines[0].startswith("tiresnow: error: ") and fragment in lines[0], lines[0]
+    assert "Traceback" not in err and "delete" not in err
+    assert not (workdir / "x").exists() and not (workdir / "afile").stat().st_size
+
+
+def test_an_unwritable_out_is_refused_as_root_sees_it(workdir, monkeypatch, capsys):
+    """Root passes the mode bits (the corpus' mode-0555 case runs only as another user); what
+    refuses root is a read-only file system, where ``os.access`` says no: emulated here."""
+    monkeypatch.setattr("tiresnow.cli.os.access", lambda path, mode: False)
+    err = _one_line_exit_2(T + ["--out", "readonly/run"], capsys)
+    assert err.endswith("--out readonly/run: cannot be created, " + str(workdir / "readonly") + " is not writable")
+    err = _one_line_exit_2(T + ["--out", "cfgdir"], capsys)
+    assert err == "tiresnow: error: --out cfgdir: not writable"
+
+
+def test_force_runs_into_an_existing_run_directory(workdir, monkeypatch, capsys):
+    calls = []
+    monkeypatch.setattr(rigs, "make_tire_bed", lambda cfg, seed, progress=None: "bed")
+    monkeypatch.setattr(rigs, "run_tire_test", lambda cfg, bed, load, slip, seed, out, progress: calls.append(out) or {"x": 1})
+    assert main(T + ["--out", "run_summary", "--force", "--quiet"]) == 0
+    assert calls == [Path("run_summary")]
+    assert main(T + ["--out", "newdir", "--quiet"]) == 0 and calls[-1] == Path("newdir")  # a new directory: no --force
+    (workdir / "emptydir").mkdir()
+    assert main(T + ["--out", "emptydir", "--quiet"]) == 0  # an existing one without run outputs: no --force
+
+
+@pytest.mark.parametrize("where", ["bed", "run"])
+def test_an_oserror_of_the_run_is_one_line_naming_its_path(where, workdir, monkeypatch, capsys):
+    def cannot_write(*args, **kwargs):
+        raise PermissionError(13, "Permission denied", "x/.recording.rrd.tmp-1")
+
+    monkeypatch.setattr(rigs, "make_tire_bed", cannot_write if where == "bed" else (lambda *a, **k: "bed"))
+    monkeypatch.setattr(rigs, "run_tire_test", cannot_write)
+    err = _one_line_exit_2(T + ["--out", "x", "--quiet"], capsys)
+    assert err == "tiresnow: error: x/.recording.rrd.tmp-1: Permission denied"

@@ -1,22 +1,37 @@
 """``tiresnow`` command line: run one experiment outside Snakemake, open a recording.
 
-    tiresnow plate --radius 0.1 --load 3000 --out DIR [--config FILE ...] [--deep] [--bed BED.npz]
-    tiresnow tire  --load 4000 --slip 0.10 --seed 3 --out DIR [--config FILE ...] [--bed BED.npz]
+    tiresnow plate --radius 0.1 --load 3000 --out DIR [--config FILE ...] [--deep] [--bed BED.npz] [--force]
+    tiresnow tire  --load 4000 --slip 0.10 --seed 3 --out DIR [--config FILE ...] [--bed BED.npz] [--force]
     tiresnow view  RUN_DIR [--web [--port 9090] [--grpc-port 9876]]
     tiresnow warmup
 
 Same code path as the workflow (``tiresnow.rigs``). Configs are merged left to right over
-``config/config.yaml``'s schema defaults. Bad arguments or config, or a damaged or foreign file
-(a ``--bed``, a run directory's summary or recording; :mod:`tiresnow.artifacts`): one line on
-stderr, exit 2.
+``config/config.yaml``'s schema defaults. Refused in one line on stderr (``tiresnow: error:
+...``), exit 2, before any packing or DEM work: bad arguments (non-finite numbers named as such),
+a ``--config`` that is missing, a directory, unreadable or empty; an ``--out`` that is an existing
+file, cannot be created or written, or already holds a run (any of :data:`RUN_OUTPUTS`; a new or
+an existing directory without them is fine; ``--force`` runs into it, replacing each output); a
+``--bed`` that is not a bed of this rig and config, or a damaged or foreign run for ``view``
+(:mod:`tiresnow.artifacts`). Any other OSError of the run: ``<path>: <strerror>``, exit 2.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 from pathlib import Path
+
+RUN_OUTPUTS = ("summary.json", "timeseries.csv", "recording.rrd", "snapshot.png")
+"""A run directory's outputs: ``--out`` holding any of them is refused unless ``--force``."""
+
+BED_RULES = {"plate": "plate_*.npz", "tire": "tire_rep*.npz"}
+BED_EXAMPLE = {"plate": "plate_standard.npz", "tire": "tire_rep0.npz"}
+
+
+class _Refused(Exception):
+    """A one-line refusal: ``tiresnow: error: <message>``, exit 2."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -27,21 +42,25 @@ class _Parser(argparse.ArgumentParser):
 
 def _positive(name):
     def parse(text):
-        try:
-            x = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
-        if not (x > 0 and math.isfinite(x)):
+        x = _finite(name, text)
+        if not x > 0:
             raise argparse.ArgumentTypeError(f"{name} must be > 0, got {text!r}")
         return x
     return parse
 
 
-def _slip(text):
+def _finite(name, text):
     try:
         x = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--slip must be a number, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
+    if not math.isfinite(x):
+        raise argparse.ArgumentTypeError(f"{name} must be a finite number, got {text!r}")
+    return x
+
+
+def _slip(text):
+    x = _finite("--slip", text)
     if not -1.0 < x <= 1.0:
         raise argparse.ArgumentTypeError(f"--slip must be in (-1, 1], got {text!r}")
     return x
@@ -76,6 +95,8 @@ def parser():
     common.add_argument("--config", action="append", default=[], metavar="FILE",
                         help="YAML config merged over the defaults (repeatable; default config/config.yaml)")
     common.add_argument("--quiet", action="store_true", help="no progress line")
+    common.add_argument("--force", action="store_true",
+                        help="run into an --out that already holds a run, replacing its outputs")
     p = sub.add_parser("plate", parents=[common], help="one plate-sinkage test")
     p.add_argument("--radius", type=_positive("--radius"), required=True, help="plate radius [m]")
     p.add_argument("--load", type=_positive("--load"), required=True, help="dead load [N]")
@@ -102,28 +123,97 @@ def parser():
 def _config(paths):
     from tiresnow.config import ConfigError, load_config
 
+    for p in map(Path, paths):
+        _check_config_file(p)
     try:
         return load_config(*paths)  # no paths: config/config.yaml
-    except (ConfigError, OSError) as exc:
-        raise SystemExit(_fail(str(exc))) from None
+    except (ConfigError, OSError, UnicodeDecodeError) as exc:
+        raise _Refused(str(exc)) from None
+
+
+def _check_config_file(p):
+    """Refuse a ``--config`` that is missing, a directory, unreadable, not text or empty (the
+    library merges an empty file as no keys; given by hand it is a mistake)."""
+    import yaml
+
+    if p.is_dir():
+        raise _Refused(f"--config {p}: a directory, not a YAML config file")
+    if not p.exists():
+        raise _Refused(f"--config {p}: no such file")
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise _Refused(f"--config {p}: cannot read it ({exc.strerror})") from None
+    except UnicodeDecodeError:
+        raise _Refused(f"--config {p}: not a text file (a config is YAML)") from None
+    try:
+        empty = yaml.safe_load(text) is None
+    except yaml.YAMLError:
+        return  # load_config names the line
+    if empty:
+        what = "an empty file" if not text.strip() else "no keys (only comments or blank lines)"
+        raise _Refused(f"--config {p}: {what}; a config holds YAML keys merged over config/config.yaml")
+
+
+def _check_out(out, force):
+    """Refuse an ``--out`` that is a file, holds a run (without ``force``) or cannot be written.
+    Nothing is created here. (``os.access``: root may write where the modes say no; only a
+    read-only file system refuses it.)"""
+    if out.exists() or out.is_symlink():
+        if not out.is_dir():
+            raise _Refused(f"--out {out}: an existing file, not a directory; give a new or empty directory")
+        held = [name for name in RUN_OUTPUTS if (out / name).exists()]
+        if held and not force:
+            raise _Refused(f"--out {out}: already holds a run ({', '.join(held)}); give a new or empty "
+                           f"directory, or add --force to replace that run")
+        if not os.access(out, os.W_OK | os.X_OK):
+            raise _Refused(f"--out {out}: not writable")
+        return
+    parent = Path(os.path.abspath(out)).parent
+    while not (parent.exists() or parent.is_symlink()):
+        parent = parent.parent
+    if not parent.is_dir():
+        raise _Refused(f"--out {out}: cannot be created, {parent} is a file, not a directory")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise _Refused(f"--out {out}: cannot be created, {parent} is not writable")
 
 
 def _fail(message):
+    message = " ".join(str(message).split("\n"))  # one line, whatever the message
     print(f"tiresnow: error: {message}", file=sys.stderr)
     return 2
 
 
 def _bed(path, cfg, rig):
-    """The bed in ``path`` (None: none given), refused in one line when damaged or not of ``cfg``."""
+    """The bed in ``path`` (None: none given), refused in one line when damaged or not of ``cfg``;
+    the line says what a bed is and how to make one (never to delete the user's file)."""
     if path is None:
         return None
-    from tiresnow.artifacts import read_bed, study_hashes
+    from tiresnow.artifacts import ArtifactError, read_bed, study_hashes
 
-    return read_bed(path, study_hashes(cfg), rig=rig)
+    how = (f"a bed is a .npz the workflow's pack rules write (results/<run>/beds/{BED_RULES[rig]}): make one "
+           f"with `snakemake --cores 2 results/<run>/beds/{BED_EXAMPLE[rig]}` under the same config, "
+           f"or leave out --bed to pack one")
+    if path.is_dir():
+        raise _Refused(f"--bed {path}: a directory, not a bed file; {how}")
+    try:
+        return read_bed(path, study_hashes(cfg), rig=rig)
+    except ArtifactError as err:
+        raise _Refused(f"--bed {err.path}: {err.problem}; {how}") from None
 
 
 def main(argv=None):
     args = parser().parse_args(argv)
+    try:
+        return _main(args)
+    except _Refused as exc:
+        return _fail(exc)
+    except OSError as exc:  # a file the run could not read or write: its path, not a traceback
+        where = f"{exc.filename}: " if exc.filename is not None else ""
+        return _fail(f"{where}{exc.strerror or exc}")
+
+
+def _main(args):
     if args.command == "view":
         from tiresnow.artifacts import check_recording, read_summary
         from tiresnow.rigs import view
@@ -137,12 +227,15 @@ def main(argv=None):
             return view(rrd, web=args.web, web_port=args.port, grpc_port=args.grpc_port)
         except (FileNotFoundError, ValueError) as exc:  # ArtifactError is a ValueError
             return _fail(str(exc))
-    from tiresnow import rigs
-
     if args.command == "warmup":
+        from tiresnow import rigs
+
         rigs.warmup()
         return 0
+    _check_out(args.out, args.force)
     cfg = _config(args.config)
+    from tiresnow import rigs
+
     progress = (lambda m: print(m, file=sys.stderr)) if not args.quiet else None
     try:
         if args.command == "plate":
