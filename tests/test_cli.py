@@ -189,3 +189,67 @@ def test_an_oserror_of_the_run_is_one_line_naming_its_path(where, workdir, monke
     monkeypatch.setattr(rigs, "run_tire_test", cannot_write)
     err = _one_line_exit_2(T + ["--out", "x", "--quiet"], capsys)
     assert err == "tiresnow: error: x/.recording.rrd.tmp-1: Permission denied"
+
+
+# ------------------------------------------------------------------------------------ progress
+
+
+class _Sim:
+    dt = 1e-5
+    n_particles = 1000
+
+    def __init__(self):
+        self.step_count = 0
+
+    @property
+    def time(self):
+        return self.step_count * self.dt
+
+    def progress(self):
+        return self.step_count, 10_000, 1.0
+
+
+def test_progress_is_the_plain_line_off_a_terminal_and_a_bar_on_one(workdir, monkeypatch, capsys):
+    from tiresnow.dem.observers import ProgressBar, ProgressLine, progress_observer
+
+    seen = []
+
+    def run(cfg, bed, load, slip, seed, out, progress):
+        seen.append(progress_observer("tire", 0.1))
+        return {"x": 1}
+
+    monkeypatch.setattr(rigs, "make_tire_bed", lambda *a, **k: "bed")
+    monkeypatch.setattr(rigs, "run_tire_test", run)
+    assert main(T + ["--out", "a"]) == 0  # capsys: stderr is no terminal (as in a Snakemake log)
+    assert type(seen[-1]) is ProgressLine
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    monkeypatch.setattr("sys.stderr", Terminal())
+    assert main(T + ["--out", "b"]) == 0
+    assert type(seen[-1]) is ProgressBar
+    assert type(progress_observer("tire", 0.1)) is ProgressLine  # only inside the CLI's run
+
+
+def test_progress_line_format_is_kept_and_the_bar_counts_steps():
+    """The plain line is what the workflow's logs hold (and ``tiresnow status`` reads): kept as is."""
+    from tiresnow.dem.observers import ProgressBar, ProgressLine, progress_bars
+
+    sim, out = _Sim(), io.StringIO()
+    sim.step_count = 2500
+    ProgressLine("tire F=3000 N", stream=out)(sim)
+    assert re.fullmatch(r"tire F=3000 N  t=0\.0250 s sim  wall=1\.0 s  ETA 3\.0 s  \(2\.5e\+06 particle-steps/s\)\n",
+                        out.getvalue()), out.getvalue()
+    out = io.StringIO()
+    with progress_bars():
+        bar = ProgressBar("tire", 0.1, stream=out)
+        for n in (1000, 5000, 12000):  # past the planned end (a plate's unload step): the total grows
+            sim.step_count = n
+            bar(sim)
+        assert (bar.bar.n, bar.bar.total) == (12000, 12000)
+        sim.step_count = 12345  # the run's last steps, after the last call
+    assert bar.bar is None  # closed on leaving progress_bars, showing the steps done
+    text = out.getvalue()
+    assert "tire" in text and "12345/12345" in text and "t=0.1235 s sim" in text

@@ -13,6 +13,9 @@ file, cannot be created or written, or already holds a run (any of :data:`RUN_OU
 an existing directory without them is fine; ``--force`` runs into it, replacing each output); a
 ``--bed`` that is not a bed of this rig and config, or a damaged or foreign run for ``view``
 (:mod:`tiresnow.artifacts`). Any other OSError of the run: ``<path>: <strerror>``, exit 2.
+
+Progress: on a terminal a tqdm bar; otherwise (a pipe, a log) the plain
+:class:`~tiresnow.dem.observers.ProgressLine` lines the workflow's logs hold.
 """
 
 from __future__ import annotations
@@ -94,7 +97,7 @@ def parser():
     common = _Parser(add_help=False)
     common.add_argument("--config", action="append", default=[], metavar="FILE",
                         help="YAML config merged over the defaults (repeatable; default config/config.yaml)")
-    common.add_argument("--quiet", action="store_true", help="no progress line")
+    common.add_argument("--quiet", action="store_true", help="no progress line (or bar, on a terminal)")
     common.add_argument("--force", action="store_true",
                         help="run into an --out that already holds a run, replacing its outputs")
     p = sub.add_parser("plate", parents=[common], help="one plate-sinkage test")
@@ -235,26 +238,28 @@ def _main(args):
     _check_out(args.out, args.force)
     cfg = _config(args.config)
     from tiresnow import rigs
+    from tiresnow.dem.observers import progress_bars
 
     progress = (lambda m: print(m, file=sys.stderr)) if not args.quiet else None
     try:
-        if args.command == "plate":
-            from tiresnow.rigs.plate import check_plate_args
+        with progress_bars(sys.stderr.isatty()):  # a terminal: tqdm bars; else the plain lines
+            if args.command == "plate":
+                from tiresnow.rigs.plate import check_plate_args
 
-            check_plate_args(cfg, args.radius, args.load)
-            rigs.check_fidelity(cfg, ("plate",))
-            bed = _bed(args.bed, cfg, "plate") or rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
-            summary = rigs.run_plate_test(cfg, bed, args.radius, args.load, args.out, progress=not args.quiet)
-        else:
-            if args.seed >= cfg["tire_test"]["repeats"]:
-                return _fail(f"--seed must be in [0, {cfg['tire_test']['repeats'] - 1}] (tire_test.repeats)")
-            from tiresnow.rigs.tire import check_tire_args
+                check_plate_args(cfg, args.radius, args.load)
+                rigs.check_fidelity(cfg, ("plate",))
+                bed = _bed(args.bed, cfg, "plate") or rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
+                summary = rigs.run_plate_test(cfg, bed, args.radius, args.load, args.out, progress=not args.quiet)
+            else:
+                if args.seed >= cfg["tire_test"]["repeats"]:
+                    return _fail(f"--seed must be in [0, {cfg['tire_test']['repeats'] - 1}] (tire_test.repeats)")
+                from tiresnow.rigs.tire import check_tire_args
 
-            check_tire_args(args.load, args.slip)
-            rigs.check_fidelity(cfg, ("tire",))
-            bed = _bed(args.bed, cfg, "tire") or rigs.make_tire_bed(cfg, args.seed, progress=progress)
-            summary = rigs.run_tire_test(cfg, bed, args.load, args.slip, args.seed, args.out,
-                                         progress=not args.quiet)
+                check_tire_args(args.load, args.slip)
+                rigs.check_fidelity(cfg, ("tire",))
+                bed = _bed(args.bed, cfg, "tire") or rigs.make_tire_bed(cfg, args.seed, progress=progress)
+                summary = rigs.run_tire_test(cfg, bed, args.load, args.slip, args.seed, args.out,
+                                             progress=not args.quiet)
     except ValueError as exc:
         return _fail(str(exc))
     for key in sorted(k for k in summary if k != "provenance"):
