@@ -143,7 +143,16 @@ def test_paper_epsilon_is_its_definition_at_the_median_cell(cells, calibration):
     sigma0 = (soil.k_c / b + soil.k_phi) * h**soil.n
     p_mean = at["load_N"] / (r * b * math.acos(1 - h / r))
     assert eps == pytest.approx(sigma0 / p_mean, rel=1e-12)
-    assert h == pytest.approx(float(np.median(cells["sinkage_m"])), rel=0.2)
+    # the median cell, not a neighbour: 15 cells, so the median is one cell's sinkage (4000 N,
+    # slip 0.12); the cells' sinkages span +-12 % of it (rel = 0.2 took any), and its nearest
+    # neighbour (4000 N, slip 0.15) lies 0.57 % below, so half that gap tells the two apart
+    z = cells["sinkage_m"].to_numpy(float)
+    median = float(np.median(z))
+    gap = np.sort(np.abs(z - median))[1] / median  # the nearest other cell, relative
+    assert gap > 1e-3, gap  # the data separate the cells
+    assert h == pytest.approx(median, rel=gap / 2)
+    (k,) = np.flatnonzero(z == median)
+    assert (at["load_N"], at["slip"]) == (cells["load_N"].iloc[k], cells["slip"].iloc[k]) == (4000.0, 0.12)
 
 
 def test_rigid_mode_check_against_inflation_pressure(cells):
