@@ -14,6 +14,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from tiresnow.pids import alive as _alive  # noqa: F401 (the tests' name for it)
+from tiresnow.pids import removable
+
 
 def _tmp(path: Path) -> Path:
     """This process's temporary for ``path``: ``.<name>.tmp-<pid>`` beside it."""
@@ -24,29 +27,16 @@ def _tmp(path: Path) -> Path:
 _TMP_PID = re.compile(r"\.tmp-(\d+)$")
 
 
-def _alive(pid: int) -> bool:
-    """Whether process ``pid`` exists on this host (a process of another user counts)."""
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
-
-
 def remove_stale_temporaries(out_dir) -> list[Path]:
     """Remove the temporaries (``.*.tmp-<pid>``) in ``out_dir`` that are this process's or a dead
     process's (a killed earlier attempt's); a live process's are left alone, and so is any name
     without a pid. Returns the paths removed."""
     removed = []
-    me = os.getpid()
     for stale in Path(out_dir).glob(".*.tmp-*"):
         m = _TMP_PID.search(stale.name)
         if m is None:
             continue
-        pid = int(m.group(1))
-        if pid == me or (pid > 0 and not _alive(pid)):
+        if removable(int(m.group(1))):
             stale.unlink(missing_ok=True)
             removed.append(stale)
     return removed

@@ -14,9 +14,12 @@ import glob
 import json
 import logging
 import os
+import re
 import sys
 import tempfile
 from pathlib import Path
+
+from tiresnow import pids
 
 ROOT = Path(__file__).resolve().parents[2]
 _UMASK = os.umask(0)
@@ -27,15 +30,19 @@ os.umask(_UMASK)
 
 @contextlib.contextmanager
 def atomic_path(path):
-    """Yield a temporary path next to ``path`` (same suffix); on success it is renamed onto
-    ``path`` (``os.replace`` is atomic on one file system), on failure deleted. A file under its
-    final name is therefore always complete."""
+    """Yield a temporary path next to ``path`` (same suffix, this process's pid in its name); on
+    success it is renamed onto ``path`` (``os.replace`` is atomic on one file system), on failure
+    deleted. A file under its final name is therefore always complete. Older temporaries of
+    ``path`` are removed first when their writer is dead (a killed attempt's), never a live one's."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    # one job writes an output at a time, so an older temporary of it is a killed attempt's
+    # an older temporary of it is a killed attempt's, unless its writer (the pid in its name) lives
+    pid_of = re.compile(rf"^\.{re.escape(path.stem)}\.(\d+)-")
     for stale in path.parent.glob(f".{glob.escape(path.stem)}.*.part{glob.escape(path.suffix)}"):
-        stale.unlink(missing_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".part{path.suffix}", dir=path.parent)
+        m = pid_of.match(stale.name)
+        if m is None or pids.removable(int(m.group(1))):  # no pid: an older version's temporary
+            stale.unlink(missing_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.{os.getpid()}-", suffix=f".part{path.suffix}", dir=path.parent)
     os.close(fd)
     try:
         yield Path(tmp)
