@@ -243,6 +243,35 @@ def test_atomic_write_leaves_nothing_on_failure(tmp_path):
     assert json.loads(target.read_text()) == {"a": None}
 
 
+def test_atomic_write_removes_a_dead_writers_temporary_and_keeps_a_live_ones(tmp_path):
+    """Two writers of one output (a second Snakemake after --unlock beside the live one): the clean-up
+    before a write removes a killed attempt's temporary (its pid dead) and never a live writer's."""
+    import subprocess
+    import sys
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    from _helpers import atomic_path
+
+    live = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    try:
+        target = tmp_path / "table.csv"
+        live_tmp = tmp_path / f".table.{live.pid}-abc.part.csv"
+        dead_tmp = tmp_path / f".table.{dead.pid}-def.part.csv"
+        live_tmp.write_text("being written")
+        dead_tmp.write_text("killed")
+        with atomic_path(target) as tmp:
+            assert f".table.{os.getpid()}-" in tmp.name
+            tmp.write_text("done")
+        assert target.read_text() == "done"
+        assert live_tmp.read_text() == "being written", "a live writer's temporary was removed"
+        assert not dead_tmp.exists(), "a dead writer's temporary was left behind"
+    finally:
+        live.kill()
+        live.wait()
+
+
 def test_a_damaged_summary_fails_its_reader_in_one_line_and_only_its_run_is_redone(synthetic_study, tmp_path):
     """A tire run's summary.json cut short in a finished study: collect_tire_runs fails with one
     line naming it and the fix (no traceback, no outputs); the fix (-R on the file) redoes that run
