@@ -5,6 +5,7 @@ with the same config files) lists every job and its benchmark file. Per rule: jo
 those), mean and max seconds per job, job-seconds in all. Then the wall-clock span of the
 finished jobs (first start = file mtime - job seconds, last end = latest mtime) and, while jobs
 are missing, a projection of the rest at the rule's measured mean per job spread over ``--cores``.
+While a study runs, ``tiresnow status`` says the same with the running jobs' own progress.
 
     python benchmarks/study_time.py [--configfile config/test/repeat0.yaml ...] [--cores 2]
 """
@@ -13,37 +14,23 @@ from __future__ import annotations
 
 import argparse
 import math
-import re
-import subprocess
 import sys
 from pathlib import Path
 
 import pandas as pd
 
 from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+from tiresnow.status import StatusError, dry_run_jobs
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
 def expected_benchmarks(configfiles) -> dict[str, str]:
     """Benchmark file -> rule for every job of the full study, from a forced dry run of the workflow."""
-    cmd = [sys.executable, "-m", "snakemake", "-n", "--forceall", "--cores", "1"]
-    if configfiles:
-        cmd += ["--configfile", *configfiles]
-    out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    if out.returncode != 0:
-        tail = (out.stderr or out.stdout).strip().splitlines()[-1:] or ["(no output)"]
-        sys.exit(f"study_time.py: the dry run of the workflow failed: {tail[0]}")
-    files, rule = {}, None
-    for line in out.stdout.splitlines():
-        m = re.match(r"^(?:local)?rule (\w+):", line)
-        if m:
-            rule = m.group(1)
-            continue
-        m = re.match(r"^\s+benchmark: (\S+)", line)
-        if m and rule:
-            files[m.group(1)] = rule
-    return files
+    try:
+        return {j.benchmark: j.rule for j in dry_run_jobs(ROOT, configfiles)}
+    except StatusError as err:
+        sys.exit(f"study_time.py: {err}")
 
 
 def read_benchmarks(files: dict[str, str]) -> pd.DataFrame:

@@ -4,6 +4,7 @@
     tiresnow tire  --load 4000 --slip 0.10 --seed 3 --out DIR [--config FILE ...] [--bed BED.npz] [--force]
     tiresnow view  RUN_DIR [--web [--port 9090] [--grpc-port 9876]]
     tiresnow warmup
+    tiresnow status [RUN] [--configfile FILE ...] [--config KEY=VALUE ...] [--cores 2] [--stale 120]
 
 Same code path as the workflow (``tiresnow.rigs``). Configs are merged left to right over
 ``config/config.yaml``'s schema defaults. Refused in one line on stderr (``tiresnow: error:
@@ -13,6 +14,10 @@ file, cannot be created or written, or already holds a run (any of :data:`RUN_OU
 an existing directory without them is fine; ``--force`` runs into it, replacing each output); a
 ``--bed`` that is not a bed of this rig and config, or a damaged or foreign run for ``view``
 (:mod:`tiresnow.artifacts`). Any other OSError of the run: ``<path>: <strerror>``, exit 2.
+
+``status``: how far a study is, while it runs or after (:mod:`tiresnow.status`): jobs done,
+running and waiting per rule, job-seconds done and left, an ETA, the running jobs' progress; the
+study's config files, overrides and targets are its newest Snakemake run's unless given.
 
 Progress: on a terminal a tqdm bar; otherwise (a pipe, a log) the plain
 :class:`~tiresnow.dem.observers.ProgressLine` lines the workflow's logs hold.
@@ -79,6 +84,18 @@ def _nonneg_int(text):
     return x
 
 
+def _count(name):
+    def parse(text):
+        try:
+            x = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer >= 1, got {text!r}") from None
+        if x < 1:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer >= 1, got {text!r}")
+        return x
+    return parse
+
+
 def _port(name):
     def parse(text):
         try:
@@ -120,6 +137,15 @@ def parser():
     v.add_argument("--grpc-port", type=_port("--grpc-port"), default=9876,
                    help="port serving the recording to the web page (default 9876)")
     sub.add_parser("warmup", help="compile the DEM kernels once")
+    st = sub.add_parser("status", help="how far a study is: jobs per rule, job-seconds, ETA, running jobs")
+    st.add_argument("run", nargs="?", help="the study's run name (results/RUN; default: its config's run)")
+    st.add_argument("--configfile", nargs="+", metavar="FILE",
+                    help="the study's config files, as given to snakemake (default: its newest run's)")
+    st.add_argument("--config", dest="overrides", nargs="+", metavar="KEY=VALUE",
+                    help="the study's --config overrides, as given to snakemake (default: its newest run's)")
+    st.add_argument("--cores", type=_count("--cores"), default=2, help="cores for the ETA (default 2)")
+    st.add_argument("--stale", type=_positive("--stale"), default=120.0,
+                    help="seconds without a log line after which a started job counts as stopped (default 120)")
     return ap
 
 
@@ -230,6 +256,17 @@ def _main(args):
             return view(rrd, web=args.web, web_port=args.port, grpc_port=args.grpc_port)
         except (FileNotFoundError, ValueError) as exc:  # ArtifactError is a ValueError
             return _fail(str(exc))
+    if args.command == "status":
+        from tiresnow.status import StatusError, status
+
+        given = args.configfile is not None or args.overrides is not None
+        try:
+            text, _ = status(Path.cwd(), args.run, configfiles=args.configfile, overrides=args.overrides,
+                             targets=[] if given else None, cores=args.cores, stale_s=args.stale)
+        except StatusError as exc:
+            return _fail(str(exc))
+        print(text)
+        return 0
     if args.command == "warmup":
         from tiresnow import rigs
 
