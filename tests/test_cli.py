@@ -242,6 +242,18 @@ def test_progress_line_format_is_kept_and_the_bar_counts_steps():
     ProgressLine("tire F=3000 N", stream=out)(sim)
     assert re.fullmatch(r"tire F=3000 N  t=0\.0250 s sim  wall=1\.0 s  ETA 3\.0 s  \(2\.5e\+06 particle-steps/s\)\n",
                         out.getvalue()), out.getvalue()
+    # with the run's planned end: wall and ETA over the whole run, across its run calls
+    sim = _Sim()
+    line, out = ProgressLine("plate", stream=io.StringIO(), duration_s=0.1), None
+    sim.step_count, sim.progress = 2000, lambda: (2000, 3000, 4.0)  # 0.02 s simulated in 4 s
+    line(sim)
+    sim.step_count, sim.progress = 6000, lambda: (1000, 8000, 2.0)  # a second call, 1 000 steps in
+    line(sim)
+    last = line.stream.getvalue().splitlines()[-1]
+    m = re.search(r"wall=([0-9.]+) s  ETA ([0-9.]+) s", last)
+    wall, eta = float(m.group(1)), float(m.group(2))
+    assert wall >= 4.0  # not the second call's 2 s
+    assert eta == pytest.approx(wall * (0.1 - 0.06) / 0.06, rel=0.05)  # 0.04 s left at 0.06 s per wall
     out = io.StringIO()
     with progress_bars():
         bar = ProgressBar("tire", 0.1, stream=out)

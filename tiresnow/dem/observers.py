@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import sys
+import time
 
 import numpy as np
 
@@ -29,16 +30,31 @@ class TimeSeriesProbe:
 
 
 class ProgressLine:
-    """Prints ``label  t=... s sim  wall=... s  ETA ... s  (steps/s)`` for the current run."""
+    """Prints ``label  t=... s sim  wall=... s  ETA ... s  (particle-steps/s)``.
 
-    def __init__(self, label="dem", stream=None):
+    With ``duration_s``, the run's planned end in simulated time, wall and ETA are the whole run's:
+    wall since the run's first step (the start of the ``run`` call of the first line), ETA the
+    simulated time left at the pace so far; a rig advances in several ``run`` calls (the drop, the
+    drive; a plate's load steps), so per call they would restart. Without it, those of the current
+    ``run`` call. The particle-steps rate is the current call's."""
+
+    def __init__(self, label="dem", stream=None, duration_s=None):
         self.label = label
         self.stream = stream or sys.stderr
+        self.duration_s = duration_s
+        self._start = None  # (wall clock, simulated time) at the first step of the first line's call
 
     def __call__(self, sim):
         done, total, wall = sim.progress()
         rate = done / wall if wall > 0 else 0.0
         eta = (total - done) / rate if rate > 0 else float("nan")
+        if self.duration_s is not None:
+            now = time.perf_counter()
+            if self._start is None:
+                self._start = (now - wall, sim.time - done * sim.dt)
+            wall = now - self._start[0]
+            ran = sim.time - self._start[1]
+            eta = wall * max(self.duration_s - sim.time, 0.0) / ran if ran > 0 else float("nan")
         print(f"{self.label}  t={sim.time:.4f} s sim  wall={wall:.1f} s  ETA {eta:.1f} s  "
               f"({rate * sim.n_particles:.3g} particle-steps/s)", file=self.stream, flush=True)
 
@@ -86,7 +102,7 @@ _OPEN_BARS: list = []
 def progress_observer(label, duration_s=None, stream=None):
     """The rigs' progress observer: a :class:`ProgressBar` inside :func:`progress_bars`, else
     (the workflow's logs, pipes) a :class:`ProgressLine`, whose line format log readers parse."""
-    return ProgressBar(label, duration_s, stream) if _BARS[0] else ProgressLine(label, stream)
+    return ProgressBar(label, duration_s, stream) if _BARS[0] else ProgressLine(label, stream, duration_s)
 
 
 @contextlib.contextmanager
