@@ -95,12 +95,35 @@ def test_unload_step_rebounds_inside_the_loading_curve(runs, cfg):
     assert runs[(0.07, 1000.0)][0]["unload_sinkage_m"] > runs[(0.07, 500.0)][0]["sinkage_m"]
 
 
+def footprint_error(bed, radius, share):
+    """Relative standard error of a column's density counted by grain centres in the footprint of a
+    disk of ``radius`` (the 1/``share`` of it inside the simulated bed), from the grains alone:
+    the N grains of the column put each its whole mass in or out by where its centre lies, so the
+    N_e = N 4 r / R of them whose centre lies within a grain radius r of the disk's edge fall in or
+    out as a coin does (variance N_e / 4), and the grains' masses scatter by their CV (variance
+    N CV^2): sigma = sqrt(N_e / 4 + N CV^2) / N. For the CI bed (r = 7 mm, radii +-10 %, a
+    quarter disk): 3.4 % at R = 0.07 m (N = 111), 2.1 % at R = 0.1 m (N = 226); the same
+    footprints at the bed's three other corners scatter by 3.8 % and 2.6 %."""
+    m = bed.material.density * 4 / 3 * math.pi * bed.radii**3
+    n = bed.bulk_density() * bed.surface_height * math.pi * radius**2 / share / m.mean()
+    n_edge = n * 4 * float(bed.radii.mean()) / radius
+    return math.sqrt(n_edge / 4 + n * (m.std() / m.mean()) ** 2) / n
+
+
 def test_the_snow_under_a_loaded_plate_is_denser_than_the_bed_and_keeps_its_mass(runs, cfg, bed):
-    """Before loading, the column under the disk has the bed's own bulk density (an independent
-    measure: the packed bed's solid fraction); under the load it is denser (the plate compacts,
-    never dilates, what it rests on) and holds at most the mass it had (grains leave a loaded
-    column sideways, none are pulled in). A wrong footprint area, column height or grain mass fails."""
+    """Before loading, the column under the disk holds the bed's own mass per unit area (an
+    independent measure: the packed bed's solid fraction times its mean height, over the column's
+    height, the first contact, which the surface's roughness puts above the mean surface), to 2.5
+    times the error of counting whole grains in a footprint (:func:`footprint_error`: 8.5 % at
+    R = 0.07 m, 5.2 % at 0.1 m; this bed is off by +0.8 % and +3.2 %): a footprint 10 % too large
+    fails at 0.1 m (-6.2 %), one 10 % too small, or drawn half a grain inside the disk's edge, at
+    both (+12 %, +15 %; +12 %, +11 %). Under the load it is denser (the plate compacts, never
+    dilates, what it rests on) and holds at most the mass it had (grains leave a loaded column
+    sideways, none are pulled in). A wrong footprint area, column height or grain mass fails."""
+    share = 4.0 if cfg["plate_test"]["symmetry"] == "quarter" else 1.0
     for (radius, load), (s, _) in runs.items():
-        assert s["density_before_kg_m3"] == pytest.approx(bed.bulk_density(), rel=0.1), (radius, load)
+        expected = bed.bulk_density() * s["surface_mean_m"] / s["surface_m"]
+        tol = 2.5 * footprint_error(bed, radius, share)
+        assert s["density_before_kg_m3"] == pytest.approx(expected, rel=tol), (radius, load, tol)
         assert s["density_under_plate_kg_m3"] > s["density_before_kg_m3"]
         assert 0.7 < s["column_mass_retained"] <= 1.02
