@@ -9,9 +9,10 @@ Sources, all files the workflow already writes (no Snakemake import here):
 - which are done and what they cost: their benchmark files (``results/{run}/benchmarks/``, written
   by Snakemake when a job ends), ``s`` seconds each;
 - which are running: a job started by the newest Snakemake invocation of the run
-  (``.snakemake/log/*.snakemake.log``: its ``rule X:`` block, no ``Finished jobid``) whose own log
-  was written within ``stale_s`` (a DEM job prints a progress line every 0.05 s of simulated time);
-  its last progress line (``label  t=... s sim  wall=... s  ETA ... s``) is its progress;
+  (``.snakemake/log/*.snakemake.log``: its ``rule X:`` block, no ``Finished jobid``) whose run lock
+  is held by a live process on this host (DEM runs, drops and beds hold one for their life,
+  :mod:`tiresnow.rigs.runlock`), or, for a job without one, whose own log was written within
+  ``stale_s`` (a DEM job prints a progress line every 0.05 s of simulated time); its last progress line (``label  t=... s sim  wall=... s  ETA ... s``) is its progress;
 - the estimate: job-seconds left = the jobs not started, each at its rule's mean over the jobs
   of that rule already done, plus each running job's own ETA (or its rule's mean where its log
   gives none). A rule with no job done yet has no mean: its jobs are left out of the estimate and
@@ -23,11 +24,14 @@ from __future__ import annotations
 import math
 import re
 import shlex
+import socket
 import subprocess
 import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from tiresnow import pids
 
 PROGRESS = re.compile(r"t=(?P<t>[-+0-9.eE]+) s sim\s+wall=(?P<wall>[0-9.eE+-]+) s\s+ETA (?P<eta>\S+) s")
 """A DEM job's progress line (:class:`tiresnow.dem.observers.ProgressLine`)."""
@@ -46,6 +50,7 @@ class Job:
     rule: str
     benchmark: str  # relative to the workflow root, as the dry run prints it
     log: str | None
+    outputs: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -110,7 +115,7 @@ def parse_dry_run(text: str) -> list[Job]:
 
     def close():
         if block and block.get("benchmark"):
-            jobs.append(Job(block["rule"], block["benchmark"], block.get("log")))
+            jobs.append(Job(block["rule"], block["benchmark"], block.get("log"), tuple(block.get("output", ()))))
 
     for line in text.splitlines():
         m = re.match(r"^(?:local)?rule (\w+):\s*$", line)
@@ -118,9 +123,10 @@ def parse_dry_run(text: str) -> list[Job]:
             close()
             block = {"rule": m.group(1)}
             continue
-        m = re.match(r"^\s+(benchmark|log): (.+?)\s*$", line)
+        m = re.match(r"^\s+(benchmark|log|output): (.+?)\s*$", line)
         if m and block is not None:
-            block[m.group(1)] = m.group(2).split(", ")[0]
+            values = m.group(2).split(", ")
+            block[m.group(1)] = values if m.group(1) == "output" else values[0]
     close()
     return jobs
 
@@ -140,6 +146,27 @@ def last_progress(log: Path) -> tuple[float, float, float] | None:
             eta = float(m.group("eta")) if m.group("eta") != "nan" else float("nan")
             return float(m.group("t")), float(m.group("wall")), eta
     return None
+
+
+def writer_alive(root: Path, job: Job) -> bool | None:
+    """Whether the process holding ``job``'s run lock (:mod:`tiresnow.rigs.runlock`: ``.lock`` in
+    an output's directory, ``.<name>.lock`` beside an output file; its holder's pid and host
+    written in it) is alive: True or False on this host, None where no lock names a holder here
+    (a job without a lock, or one on another node)."""
+    host = socket.gethostname()
+    seen = None
+    for out in job.outputs:
+        out = root / out
+        for lock in (out.parent / ".lock", out.with_name(f".{out.name}.lock")):
+            try:
+                words = lock.read_text().split()
+            except OSError:
+                continue
+            if len(words) >= 2 and words[0].isdigit() and words[1] == host:
+                if pids.alive(int(words[0])):
+                    return True
+                seen = False
+    return seen
 
 
 def newest_log(root: Path, run: str | None) -> Path | None:
@@ -250,7 +277,8 @@ def study_status(root: Path, jobs: list[Job], cores: int, *, unfinished=(), invo
             age = now - log.stat().st_mtime
             progress = last_progress(log)
             entry = Running(job, age, *(progress or (None, None, None)))
-            if age <= stale_s:
+            alive = writer_alive(root, job)
+            if alive or (alive is None and age <= stale_s):
                 rc.running += 1
                 active.append(entry)
                 continue

@@ -58,8 +58,10 @@ Finished jobid: 3 (Rule: pack_tire_bed)
 
 def test_parse_dry_run_keeps_benchmarked_jobs_with_their_log():
     jobs = parse_dry_run(DRY)
-    assert jobs == [Job("warmup", "results/s/benchmarks/warmup.tsv", "results/s/logs/warmup.log"),
-                    Job("tire_run", "results/s/benchmarks/tire_run/a.tsv", "results/s/logs/tire_run/a.log")]
+    assert jobs == [Job("warmup", "results/s/benchmarks/warmup.tsv", "results/s/logs/warmup.log",
+                        ("results/s/dem/numba_warmup.json",)),
+                    Job("tire_run", "results/s/benchmarks/tire_run/a.tsv", "results/s/logs/tire_run/a.log",
+                        ("results/s/tire/a/summary.json", "results/s/tire/a/timeseries.csv"))]
 
 
 def test_last_progress_reads_the_newest_progress_line(tmp_path):
@@ -205,3 +207,30 @@ def test_the_cli_reports_a_finished_study(tmp_path, monkeypatch, capsys):
         assert f"{len(jobs)} of {len(jobs)} jobs done" in text and "every job is done" in text
     finally:
         shutil.rmtree(out, ignore_errors=True)
+
+
+def test_a_job_holding_its_run_lock_is_running_however_quiet_its_log(tmp_path):
+    """A bed packing prints nothing for minutes: its lock's live holder says it runs. A killed run's
+    lock file names a dead pid: stopped at once, though its log was written a moment ago."""
+    import socket
+    import subprocess
+    import sys
+
+    host = socket.gethostname()
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    jobs = [Job("pack", "b/pack.tsv", "l/pack.log", ("beds/bed.npz", "beds/bed.json")),
+            Job("plate_run", "b/plate.tsv", "l/plate.log", ("plate/x/summary.json",))]
+    _log(tmp_path, "l/pack.log", "packing\n", 600)
+    _log(tmp_path, "l/plate.log", "plate  t=0.0100 s sim  wall=3.0 s  ETA 27.0 s  (3e6 particle-steps/s)\n", 1)
+    (tmp_path / "beds").mkdir()
+    (tmp_path / "beds" / ".bed.npz.lock").write_text(f"{os.getpid()} {host}\n")
+    (tmp_path / "plate" / "x").mkdir(parents=True)
+    (tmp_path / "plate" / "x" / ".lock").write_text(f"{dead.pid} {host}\n")
+    st = study_status(tmp_path, jobs, cores=2, unfinished={"b/pack.tsv", "b/plate.tsv"}, invocation="open")
+    assert [r.job.rule for r in st.running] == ["pack"]
+    assert [r.job.rule for r in st.stalled] == ["plate_run"]
+    # an empty lock file (released) or one naming another host says nothing: the log's age decides
+    (tmp_path / "plate" / "x" / ".lock").write_text(f"{os.getpid()} another-{host}\n")
+    st = study_status(tmp_path, jobs, cores=2, unfinished={"b/pack.tsv", "b/plate.tsv"}, invocation="open")
+    assert {r.job.rule for r in st.running} == {"pack", "plate_run"}
