@@ -10,7 +10,12 @@
 #   slurm_partition, slurm_account below.
 # Per-job mem_mb / runtime come from the config's `resources` section (config/paper.yaml sets the
 # paper-resolution requests); threads from dem.threads become --cpus-per-task. Tested against a
-# single-node SLURM 22.05 (tools/local_slurm.sh, tests/workflow/test_slurm.py).
+# single-node SLURM 22.05 by .ci/slurm (tools/local_slurm.sh starts it).
+# The DEM kernels' numba cache: export NUMBA_CACHE_DIR to a node-local directory before submitting,
+#   export NUMBA_CACHE_DIR=/tmp/$USER-tiresnow-numba   (a /tmp that each node has to itself)
+# so each node compiles once, in its first DEM job (~2 min), and loads its own cache afterwards;
+# sbatch passes the variable to the jobs. Without it every job reads and writes the cache beside
+# the sources, and nodes with another CPU recompile and race to write it.
 # A cluster without the accounting daemon (sacct fails): add
 #   --slurm-status-command squeue --slurm-no-account  (squeue needs MinJobAge >= 120 s).
 executor: slurm

@@ -18,10 +18,11 @@ def main(snakemake):
         t0 = time.perf_counter()
         warmup()
         seconds = time.perf_counter() - t0
-        log.info("DEM kernels compiled or loaded from cache in %.1f s", seconds)
+        cache = numba.config.CACHE_DIR or "(beside the sources: __pycache__)"
+        log.info("DEM kernels compiled or loaded from cache in %.1f s; numba cache: %s", seconds, cache)
         write_json(snakemake.output.flag, {
             "tiresnow_version": tiresnow.__version__, "numba_version": numba.__version__,
-            "wall_time_s": seconds, "dem": snakemake.params.dem,
+            "wall_time_s": seconds, "numba_cache_dir": numba.config.CACHE_DIR, "dem": snakemake.params.dem,
         })
 
 
