@@ -176,7 +176,7 @@ calibration:                      # fit the snow to measured plate data: snakema
   bed_width_m: 0.6
   plate_symmetry: none            # none | quarter
   bed_seed: 0
-  search:                         # Bayesian optimisation (scikit-optimize GP, EI, constant-liar batches)
+  search:                         # Bayesian optimisation (bayesian-optimization: scikit-learn GP, EI, constant-liar batches)
     evaluations: 15               # each: a bed and every target plate run (6 here); 7 rounds of 2 + the polish
     batch: 2                      # evaluations per round (parallel jobs)
     initial: 6                    # Latin-hypercube points before the GP proposes

@@ -988,7 +988,7 @@ properties:
         maximum: 1000000
         default: 0
       search:
-        description: "The Bayesian search (scikit-optimize GP, expected improvement, constant-liar batches)."
+        description: "The Bayesian search (bayesian-optimization: scikit-learn GP, expected improvement, constant-liar batches)."
         type: object
         additionalProperties: false
         default: {}

@@ -16,7 +16,8 @@ dependencies:
   - matplotlib-base >=3.8,<4
   - pyyaml >=6,<7
   - jsonschema >=4.20,<5
-  - scikit-optimize >=0.10.2,<0.11    # calibrate_snow only (pyproject extra "calibrate")
+  - tqdm >=4.66,<5                   # the CLI's progress bar
+  - bayesian-optimization >=3.4,<4   # calibrate_snow only (pyproject extra "calibrate")
   - pip
   - pip:
       - rerun-sdk >=0.41,<0.42
