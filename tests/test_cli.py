@@ -265,3 +265,23 @@ def test_progress_line_format_is_kept_and_the_bar_counts_steps():
     assert bar.bar is None  # closed on leaving progress_bars, showing the steps done
     text = out.getvalue()
     assert "tire" in text and "12345/12345" in text and "t=0.1235 s sim" in text
+
+
+def test_a_reader_that_goes_away_gives_no_error_line(tmp_path, monkeypatch, capsys):
+    """`tiresnow status | head -1`: the pipe closes under the report; no 'error: Broken pipe' line."""
+    import tiresnow.status
+
+    sink = open(tmp_path / "stdout", "w")
+
+    class Closed(io.StringIO):
+        def write(self, text):
+            raise BrokenPipeError(32, "Broken pipe")
+
+        def fileno(self):
+            return sink.fileno()
+
+    monkeypatch.setattr(tiresnow.status, "status", lambda *a, **k: ("report", None))
+    monkeypatch.setattr("sys.stdout", Closed())
+    assert main(["status"]) == 1
+    assert capsys.readouterr().err == ""
+    sink.close()

@@ -237,6 +237,9 @@ def main(argv=None):
         return _main(args)
     except _Refused as exc:
         return _fail(exc)
+    except BrokenPipeError:  # the reader went away (`tiresnow status | head`): no message, as other tools
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no second error at exit
+        return 1
     except OSError as exc:  # a file the run could not read or write: its path, not a traceback
         where = f"{exc.filename}: " if exc.filename is not None else ""
         return _fail(f"{where}{exc.strerror or exc}")
