@@ -8,6 +8,8 @@ contraction in the force loops; the health check is compiled without it, because
 
 import numba
 
+from tiresnow import _kernel_cache  # noqa: F401  (the kernels' cache, before any is decorated)
+
 numba.config.THREADING_LAYER_PRIORITY = ["omp", "tbb", "workqueue"]
 
 FASTMATH = {"reassoc", "contract", "arcp", "nsz"}

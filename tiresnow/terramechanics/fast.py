@@ -23,6 +23,8 @@ import math
 import numpy as np
 from numba import njit
 
+from tiresnow import _kernel_cache  # noqa: F401  (the kernels' cache, before any is decorated)
+
 QUADRATURE_ORDER = 32
 
 _x, _w = np.polynomial.legendre.leggauss(QUADRATURE_ORDER)

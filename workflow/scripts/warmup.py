@@ -18,11 +18,12 @@ def main(snakemake):
         t0 = time.perf_counter()
         warmup()
         seconds = time.perf_counter() - t0
-        cache = numba.config.CACHE_DIR or "(beside the sources: __pycache__)"
-        log.info("DEM kernels compiled or loaded from cache in %.1f s; numba cache: %s", seconds, cache)
+        from tiresnow._kernel_cache import cache_dir
+
+        log.info("DEM kernels compiled or loaded from cache in %.1f s; kernel cache: %s", seconds, cache_dir())
         write_json(snakemake.output.flag, {
             "tiresnow_version": tiresnow.__version__, "numba_version": numba.__version__,
-            "wall_time_s": seconds, "numba_cache_dir": numba.config.CACHE_DIR, "dem": snakemake.params.dem,
+            "wall_time_s": seconds, "kernel_cache_dir": str(cache_dir()), "dem": snakemake.params.dem,
         })
 
 
