@@ -6,9 +6,18 @@
 - ``workflow``: the config, the Snakemake workflow, the CLI
 """
 
+import os
 from pathlib import Path
 
 import pytest
+
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    # One numba thread per core among the workers (pytest-xdist: one process per core), set before
+    # any test imports numba. With numba's default, a thread per core in every worker, two workers
+    # on two cores ran four OpenMP threads whose barriers wait on each other's descheduled threads:
+    # the shear box's packings took 683 s instead of ~35 s.
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    os.environ["NUMBA_NUM_THREADS"] = str(max(1, (os.cpu_count() or 1) // workers))
 
 HERE = Path(__file__).resolve().parent
 BY_DIRECTORY = {"analysis": "unit", "dem": "validation", "terramechanics": "validation", "rigs": "validation",
