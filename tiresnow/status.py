@@ -14,8 +14,9 @@ Sources, all files the workflow already writes (no Snakemake import here):
   :mod:`tiresnow.rigs.runlock`), or, for a job without one, whose own log was written within
   ``stale_s`` (a DEM job prints a progress line every 0.05 s of simulated time); its last progress line (``label  t=... s sim  wall=... s  ETA ... s``) is its progress;
 - the estimate: job-seconds left = the jobs not started, each at its rule's mean over the jobs
-  of that rule already done, plus each running job's own ETA (or its rule's mean where its log
-  gives none). A rule with no job done yet has no mean: its jobs are left out of the estimate and
+  of that rule already done, plus each running job's rest: its rule's mean less the wall time its
+  progress line gives (a plate run stops at rest, before the planned end its own ETA assumes),
+  or its own ETA where its rule has no mean yet, or the mean where its log gives no progress. A rule with no job done yet has no mean: its jobs are left out of the estimate and
   named. ETA = job-seconds left / cores, never less than the longest single job left.
 """
 
@@ -294,7 +295,12 @@ def study_status(root: Path, jobs: list[Job], cores: int, *, unfinished=(), invo
         longest = max(longest, mean)
     for r in active:
         mean = rules[r.job.rule].mean_s
-        rest = r.eta_s if r.eta_s is not None and math.isfinite(r.eta_s) else mean
+        if not math.isnan(mean) and r.wall_s is not None:
+            rest = max(mean - r.wall_s, 0.0)  # a plate stops at rest, before the planned end its ETA assumes
+        elif r.eta_s is not None and math.isfinite(r.eta_s):
+            rest = r.eta_s
+        else:
+            rest = mean
         if math.isnan(rest):
             unmeasured.add(r.job.rule)
             continue
@@ -333,8 +339,7 @@ def format_status(st: Status, run: str) -> str:
         mean = f"{rc.mean_s:8.1f}" if rc.done else f"{'-':>8s}"
         mx = f"{rc.max_s:8.1f}" if rc.done else f"{'-':>8s}"
         lines.append(f"  {rule:24s} {rc.done:4d}/{rc.total:<4d} {rc.running:4d} {rc.waiting:5d} {mean} {mx} {rc.done_s:11.0f}")
-    lines.append(f"job-seconds: {st.done_s:.0f} done, {st.left_s:.0f} left (at each rule's measured mean; "
-                 f"running jobs at their own ETA)")
+    lines.append(f"job-seconds: {st.done_s:.0f} done, {st.left_s:.0f} left (at each rule's measured mean)")
     if st.total == st.done:
         lines.append("every job is done")
     else:

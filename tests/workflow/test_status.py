@@ -125,7 +125,8 @@ def test_counts_and_estimate_on_a_synthetic_study(tmp_path):
     assert (tire.done, tire.running, tire.waiting, tire.mean_s) == (1, 1, 2, 30.0)
     assert (fit.done, fit.waiting) == (0, 1) and math.isnan(fit.mean_s)
     assert (st.done, st.total, st.done_s) == (3, 7, 60.0)
-    # two waiting tire jobs at the rule's mean (the silent one is waiting), the running one at its ETA
+    # two waiting tire jobs at the rule's mean (the silent one is waiting), the running one at the
+    # mean less its 18 s of wall (its own ETA, 12 s, agrees here; see the next test where it does not)
     assert st.left_s == pytest.approx(2 * 30.0 + 12.0)
     assert st.unmeasured == ["fit"]
     assert st.eta_s == pytest.approx(36.0)  # 72 job-s over 2 cores; the longest job left is 30 s
@@ -136,6 +137,18 @@ def test_counts_and_estimate_on_a_synthetic_study(tmp_path):
     assert "ETA on 2 cores: at least 36 s" in text and "not in the estimate (no job of the rule done yet): fit" in text
     assert "running tire_run: l/tire/1.log: t = 0.0500 s simulated, 18 s wall, ETA 12 s" in text
     assert "log silent for 500 s: tire_run: l/tire/2.log" in text
+
+
+def test_a_running_job_is_estimated_from_its_rules_mean_once_there_is_one(tmp_path):
+    """A plate run's own ETA assumes its planned end (max_time_s) though it stops at rest: once its
+    rule has a measured mean, the rest is that mean less its wall; before, its own ETA."""
+    jobs = [Job("plate_run", "b/0.tsv", "l/0.log"), Job("plate_run", "b/1.tsv", "l/1.log")]
+    _log(tmp_path, "l/1.log", "plate  t=0.0500 s sim  wall=10.0 s  ETA 290.0 s  (3e6 particle-steps/s)\n", 1)
+    st = study_status(tmp_path, jobs, cores=2, unfinished={"b/1.tsv"}, invocation="open")
+    assert st.left_s == pytest.approx(290.0) and st.unmeasured == ["plate_run"]  # the waiting one
+    _bench(tmp_path, "b/0.tsv", 40.0)
+    st = study_status(tmp_path, jobs, cores=2, unfinished={"b/1.tsv"}, invocation="open")
+    assert st.left_s == pytest.approx(30.0)
 
 
 def test_a_study_whose_runner_died_is_stopped_not_running(tmp_path):
