@@ -74,36 +74,17 @@ def _slip(text):
     return x
 
 
-def _nonneg_int(text):
-    try:
-        x = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--seed must be an integer >= 0, got {text!r}") from None
-    if x < 0:
-        raise argparse.ArgumentTypeError(f"--seed must be an integer >= 0, got {text!r}")
-    return x
+def _integer(name, low, high=None):
+    """An argparse type: an integer >= ``low`` (and <= ``high``), refused in one line naming ``name``."""
+    allowed = f">= {low}" if high is None else f"in [{low}, {high}]"
 
-
-def _count(name):
     def parse(text):
         try:
             x = int(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer >= 1, got {text!r}") from None
-        if x < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer >= 1, got {text!r}")
-        return x
-    return parse
-
-
-def _port(name):
-    def parse(text):
-        try:
-            x = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer in [1, 65535], got {text!r}") from None
-        if not 1 <= x <= 65535:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer in [1, 65535], got {text!r}")
+            raise argparse.ArgumentTypeError(f"{name} must be an integer {allowed}, got {text!r}") from None
+        if x < low or (high is not None and x > high):
+            raise argparse.ArgumentTypeError(f"{name} must be an integer {allowed}, got {text!r}")
         return x
     return parse
 
@@ -126,15 +107,15 @@ def parser():
     t = sub.add_parser("tire", parents=[common], help="one tire test")
     t.add_argument("--load", type=_positive("--load"), required=True, help="vertical load Fz [N]")
     t.add_argument("--slip", type=_slip, required=True, help="slip ratio s = (wR - v)/v")
-    t.add_argument("--seed", type=_nonneg_int, default=0, help="replicate index (bed seed offset)")
+    t.add_argument("--seed", type=_integer("--seed", 0), default=0, help="replicate index (bed seed offset)")
     t.add_argument("--out", type=Path, required=True, help="run directory")
     t.add_argument("--bed", type=Path, help="a packed tire bed (results/<run>/beds/tire_rep*.npz) instead of packing one")
     v = sub.add_parser("view", help="open a run's recording in the rerun viewer (127.0.0.1 only)")
     v.add_argument("run_dir", type=Path)
     v.add_argument("--web", action="store_true",
                    help="serve rerun's web viewer on 127.0.0.1 instead of opening a window (headless machines)")
-    v.add_argument("--port", type=_port("--port"), default=9090, help="web viewer's HTTP port (default 9090)")
-    v.add_argument("--grpc-port", type=_port("--grpc-port"), default=9876,
+    v.add_argument("--port", type=_integer("--port", 1, 65535), default=9090, help="web viewer's HTTP port (default 9090)")
+    v.add_argument("--grpc-port", type=_integer("--grpc-port", 1, 65535), default=9876,
                    help="port serving the recording to the web page (default 9876)")
     sub.add_parser("warmup", help="compile the DEM kernels once")
     st = sub.add_parser("status", help="how far a study is: jobs per rule, job-seconds, ETA, running jobs")
@@ -143,7 +124,7 @@ def parser():
                     help="the study's config files, as given to snakemake (default: its newest run's)")
     st.add_argument("--config", dest="overrides", nargs="+", metavar="KEY=VALUE",
                     help="the study's --config overrides, as given to snakemake (default: its newest run's)")
-    st.add_argument("--cores", type=_count("--cores"), default=2, help="cores for the ETA (default 2)")
+    st.add_argument("--cores", type=_integer("--cores", 1), default=2, help="cores for the ETA (default 2)")
     st.add_argument("--stale", type=_positive("--stale"), default=120.0,
                     help="seconds without a log line after which a started job counts as stopped (default 120)")
     return ap
