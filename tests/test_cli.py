@@ -285,3 +285,30 @@ def test_a_reader_that_goes_away_gives_no_error_line(tmp_path, monkeypatch, caps
     assert main(["status"]) == 1
     assert capsys.readouterr().err == ""
     sink.close()
+
+
+@pytest.mark.parametrize("argv", [T, P])
+def test_a_run_directory_another_writer_holds_is_refused_before_the_packing(argv, workdir, capsys):
+    """`tiresnow tire/plate --out DIR` while another writer holds DIR: one line naming it, exit 2,
+    and no bed packed (the lock is taken before the packing, not only by the rig after it)."""
+    import threading
+
+    from tiresnow.rigs import runlock
+
+    held, done = threading.Event(), threading.Event()
+
+    def writer():
+        with runlock.hold_dir(workdir / "busy"):
+            held.set()
+            done.wait(30)
+
+    t = threading.Thread(target=writer)
+    t.start()
+    try:
+        held.wait(10)
+        assert main(argv + ["--out", "busy"]) == 2
+    finally:
+        done.set()
+        t.join()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "is writing here" in err[0], err

@@ -260,6 +260,7 @@ def _main(args):
     cfg = _config(args.config)
     from tiresnow import rigs
     from tiresnow.dem.observers import progress_bars
+    from tiresnow.rigs import runlock
 
     progress = (lambda m: print(m, file=sys.stderr)) if not args.quiet else None
     try:
@@ -269,8 +270,10 @@ def _main(args):
 
                 check_plate_args(cfg, args.radius, args.load)
                 rigs.check_fidelity(cfg, ("plate",))
-                bed = _bed(args.bed, cfg, "plate") or rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
-                summary = rigs.run_plate_test(cfg, bed, args.radius, args.load, args.out, progress=not args.quiet)
+                bed = _bed(args.bed, cfg, "plate")
+                with runlock.hold_dir(args.out):  # before the packing (the rig's own lock nests in it)
+                    bed = bed or rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
+                    summary = rigs.run_plate_test(cfg, bed, args.radius, args.load, args.out, progress=not args.quiet)
             else:
                 if args.seed >= cfg["tire_test"]["repeats"]:
                     return _fail(f"--seed must be in [0, {cfg['tire_test']['repeats'] - 1}] (tire_test.repeats)")
@@ -278,9 +281,11 @@ def _main(args):
 
                 check_tire_args(args.load, args.slip)
                 rigs.check_fidelity(cfg, ("tire",))
-                bed = _bed(args.bed, cfg, "tire") or rigs.make_tire_bed(cfg, args.seed, progress=progress)
-                summary = rigs.run_tire_test(cfg, bed, args.load, args.slip, args.seed, args.out,
-                                             progress=not args.quiet)
+                bed = _bed(args.bed, cfg, "tire")
+                with runlock.hold_dir(args.out):  # before the packing (the rig's own lock nests in it)
+                    bed = bed or rigs.make_tire_bed(cfg, args.seed, progress=progress)
+                    summary = rigs.run_tire_test(cfg, bed, args.load, args.slip, args.seed, args.out,
+                                                 progress=not args.quiet)
     except ValueError as exc:
         return _fail(str(exc))
     for key in sorted(k for k in summary if k != "provenance"):
