@@ -13,9 +13,9 @@
 # single-node SLURM 22.05 by .ci/slurm (tools/local_slurm.sh starts it).
 # The DEM kernels' numba cache: export NUMBA_CACHE_DIR to a node-local directory before submitting,
 #   export NUMBA_CACHE_DIR=/tmp/$USER-tiresnow-numba   (a /tmp that each node has to itself)
-# so each node compiles once, in its first DEM job (~2 min), and loads its own cache afterwards;
-# sbatch passes the variable to the jobs. Without it every job reads and writes the cache beside
-# the sources, and nodes with another CPU recompile and race to write it.
+# so each node compiles once, in its first DEM job (~2-4 min), and loads its own cache afterwards;
+# sbatch passes the variable to the jobs. Without it every job reads and writes
+# ~/.cache/tiresnow-numba, which on a shared home nodes with another CPU recompile and race to write.
 # A cluster without the accounting daemon (sacct fails): add
 #   --slurm-status-command squeue --slurm-no-account  (squeue needs MinJobAge >= 120 s).
 executor: slurm
