@@ -29,7 +29,7 @@ import socket
 import subprocess
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from tiresnow import pids
@@ -91,7 +91,6 @@ class Status:
     unmeasured: list[str]  # rules with jobs left and none done: not in left_s
     longest_left_s: float
     invocation: str  # 'running', 'finished', 'failed', 'stopped' or 'none'
-    notes: list[str] = field(default_factory=list)
 
     @property
     def done(self):
