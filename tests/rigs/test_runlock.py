@@ -14,6 +14,7 @@ from types import SimpleNamespace
 
 import pytest
 
+from tiresnow import pids
 from tiresnow.rigs import io, runlock
 from tiresnow.rigs.probe import finish_run
 from tiresnow.rigs.runlock import RunLockedError
@@ -60,7 +61,7 @@ def dead_pid():
     """The pid of a process started and reaped here (so no process has it, unless reused since)."""
     proc = subprocess.Popen([sys.executable, "-c", "pass"])
     proc.wait()
-    if io._alive(proc.pid):  # pragma: no cover - the pid was reused at once
+    if pids.alive(proc.pid):  # pragma: no cover - the pid was reused at once
         pytest.skip("the reaped pid was reused")
     return proc.pid
 

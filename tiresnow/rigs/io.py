@@ -14,7 +14,6 @@ from pathlib import Path
 
 import pandas as pd
 
-from tiresnow.pids import alive as _alive  # noqa: F401 (the tests' name for it)
 from tiresnow.pids import removable
 
 
