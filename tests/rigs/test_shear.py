@@ -11,7 +11,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tiresnow.config import ConfigError, load_config
+from tiresnow.config import ConfigError
+from tiresnow.checks import load_config
 from tiresnow.rigs.shear import build_shear_simulation, check_shear_fidelity, lid_start_height, make_shear_bed, run_shear_test
 
 BOX = {"box_length_m": 0.14, "box_width_m": 0.14, "box_height_m": 0.084, "load_ramp_s": 0.05, "settle_s": 0.03,
@@ -42,12 +43,16 @@ def test_floors_refused_naming_the_key(key, value, floor):
     msg = str(err.value)
     assert f"shear_test.{key}" in msg and floor in msg and "\n" not in msg
     with pytest.raises(ConfigError, match=f"shear_test.{key}"):  # refused before any job, by the config check
-        from tiresnow.config import check_fidelity
+        from tiresnow.checks import check_fidelity
 
         check_fidelity(cfg)
 
 
-BOXES = 4  # packings (seeds 200..203): one box's 60 / 20 kPa ratio scatters 0.84-1.08 over 8 seeds (measured)
+# packings (seeds 200..207). One box's 60 / 20 kPa ratio (residual) scatters 0.86-1.11 over 12 seeds
+# (SD 0.063; mean 0.95, peak 0.95; AMD EPYC, measured): over 8 boxes the mean's SE is 0.022, so the
+# 10 % bound sits > 2 SE from the expected mean; over 4 it sat 1.6 SE away and failed on a new CPU's
+# rounding (0.896 at seeds 200..203)
+BOXES = 8
 
 
 @pytest.fixture(scope="module")
@@ -74,8 +79,8 @@ def test_coulomb_closed_form_on_cohesionless_bed(runs, which, rel):
         tan_phi = s1[f"{which}_shear_stress_Pa"] / s1[f"{which}_normal_stress_Pa"]
         assert 0.2 < tan_phi < 1.5  # a frictional bed: some friction angle
         ratios.append(s2[f"{which}_shear_stress_Pa"] / (s2[f"{which}_normal_stress_Pa"] * tan_phi))
-    # Coulomb: tau(60 kPa) = sigma tan phi(20 kPa). The peak may fall a little with sigma (less
-    # dilation under a higher stress), the residual (critical-state) ratio not
+    # Coulomb: tau(60 kPa) = sigma tan phi(20 kPa), to 10 % (peak: 15 %, it may fall a little more with
+    # sigma, less dilation under a higher stress); both measured 5 % below 1 on average, see BOXES
     assert np.mean(ratios) == pytest.approx(1.0, rel=rel)
 
 
