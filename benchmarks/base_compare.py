@@ -3,7 +3,7 @@
 Each bed is packed once (on the frictional floor, as every bed is) and run on each base in turn
 (:func:`tiresnow.rigs.base.with_base`), so the bases are compared on the same grains. One JSON line
 per run (the rig's whole summary plus ``cell``, ``base_kind``, ``bed``) is appended to ``--out``;
-``--table`` prints the side-by-side table of docs/calibration.md section 7 from such a file,
+``--table`` prints the side-by-side table of docs/notes/calibration.md section 7 from such a file,
 ``--beds`` the same over several beds: per cell and base the mean and range over the beds, and the
 paired change of each base against the frictional floor (bed by bed, the same grains).
 
@@ -26,7 +26,8 @@ from collections import defaultdict
 
 import numba
 
-from tiresnow.config import ConfigError, check_fidelity, load_config, merge
+from tiresnow.config import ConfigError, merge
+from tiresnow.checks import check_fidelity, load_config
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 from tiresnow.rigs.base import KINDS, with_base
 

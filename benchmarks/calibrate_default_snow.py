@@ -20,7 +20,7 @@ import time
 
 import numba
 
-from tiresnow.config import load_config
+from tiresnow.checks import load_config
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 
 PAPER_MEDIAN_MM = {3000.0: 23.4, 5000.0: 31.8}

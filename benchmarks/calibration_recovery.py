@@ -49,7 +49,8 @@ from tiresnow.calibration.evaluate import (calibration_rig_config, candidate_pla
 from tiresnow.calibration.interval import local_fit
 from tiresnow.calibration.search import best
 from tiresnow.calibration.targets import PlateTarget
-from tiresnow.config import ConfigError, DEFAULT_CONFIG_PATH, check_fidelity, load_config, merge
+from tiresnow.config import ConfigError, DEFAULT_CONFIG_PATH, merge
+from tiresnow.checks import check_fidelity, load_config
 
 SMALL = Path(__file__).resolve().parents[1] / "config" / "test" / "calibrate.yaml"
 """The small domain is the CI stage's: its quarter bed, plates and plate settings (not its search)."""

@@ -30,7 +30,8 @@ import time
 import numba
 import numpy as np
 
-from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+from tiresnow.config import DEFAULT_CONFIG_PATH
+from tiresnow.checks import load_config
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 
 KEYS = {"plate": ("sinkage_m", "contact_force_N"),

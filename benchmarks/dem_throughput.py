@@ -60,7 +60,8 @@ def bed(quick=False):
 
 
 def bed_bond():
-    from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+    from tiresnow.config import DEFAULT_CONFIG_PATH
+    from tiresnow.checks import load_config
     from tiresnow.rigs.snow import bond_model
 
     return bond_model(load_config(DEFAULT_CONFIG_PATH))

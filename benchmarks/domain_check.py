@@ -4,7 +4,7 @@ The rigs can simulate a quarter of the plate bed (two frictionless mirror walls 
 plate's axis) and half of the tire bed's width (a mirror wall in the tire's mid-plane), and the
 default tire bed is 1.0 m long instead of the paper's 2.0 m. This script runs the same test with
 and without each reduction and prints the relative change of sinkage and forces, the evidence
-the README quotes (the mirrors were measured too large a bias and are off by default).
+docs/domain.md quotes (the mirrors were measured too large a bias and are off by default).
 
     python benchmarks/domain_check.py tire     # half vs full width; 1.0 m vs 2.0 m bed
     python benchmarks/domain_check.py plate    # quarter vs full plate bed (0.6 m footprint)
@@ -18,7 +18,7 @@ import time
 
 import numba
 
-from tiresnow.config import load_config
+from tiresnow.checks import load_config
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 
 TIRE_KEYS = ("sinkage_m", "vertical_force_N", "motion_resistance_N", "traction_N", "mu_eq", "net_traction_coefficient",

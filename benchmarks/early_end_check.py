@@ -23,7 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+from tiresnow.config import DEFAULT_CONFIG_PATH
+from tiresnow.checks import load_config
 from tiresnow.rigs.measure import detect_steady, steady_drift_tolerance
 from tiresnow.rigs.tire import RAMP_S
 

@@ -15,7 +15,7 @@ import time
 
 import numba
 
-from tiresnow.config import load_config
+from tiresnow.checks import load_config
 from tiresnow.rigs import make_tire_bed
 from tiresnow.rigs.tire import build_tire_simulation
 

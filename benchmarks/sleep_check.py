@@ -23,7 +23,8 @@ import time
 
 import numba
 
-from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+from tiresnow.config import DEFAULT_CONFIG_PATH
+from tiresnow.checks import load_config
 from tiresnow.dem.packing import load_bed
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 from tiresnow.rigs.base import with_base

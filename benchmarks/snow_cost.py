@@ -24,7 +24,8 @@ import time
 
 import numba
 
-from tiresnow.config import ConfigError, DEFAULT_CONFIG_PATH, check_fidelity, load_config
+from tiresnow.config import ConfigError, DEFAULT_CONFIG_PATH
+from tiresnow.checks import check_fidelity, load_config
 from tiresnow.dem.packing import load_bed
 from tiresnow.rigs import make_tire_bed, run_tire_test
 from tiresnow.rigs.base import with_base

@@ -1,6 +1,6 @@
 """One candidate snow, measured: tire and plate cells on freshly packed beds, one line per run.
 
-The calibration tool behind docs/calibration.md. Config keys are set on the command line, the
+The calibration tool behind docs/notes/calibration.md. Config keys are set on the command line, the
 beds are packed with them (bonds are glued at packing), and each run prints what the
 calibration targets ask for (sinkage, mu_eq, lambda, steady / at rest, bonds broken) and how far
 the loaded contacts are from Hertz (delta/R*, p90 and max under the load).
@@ -14,7 +14,7 @@ say so when quoting its numbers. Values are parsed as YAML (``true``, ``[1, 2]``
 ``--out FILE`` appends one JSON line per run: the rig's whole summary plus ``cell``, ``label``,
 ``overrides`` (the ``--set`` keys), ``bed_grains``, ``bed_bonds`` and ``bed_pack_wall_s`` (the model
 for docs/data/compacting_scan.jsonl); ``--table FILE`` prints such a file as the markdown scan
-table of docs/calibration.md section 9 (one row per run) and exits. ``--bed-dir DIR`` keeps each packed
+table of docs/notes/calibration.md section 9 (one row per run) and exits. ``--bed-dir DIR`` keeps each packed
 bed in DIR under the hash of the config without ``snow.base`` and ``snow.pressure_sintering`` (the base
 is added and sintering enabled when a run is built, not while packing, so probes that differ only in
 those share one bed) and reuses it. ``--runs-dir DIR`` keeps each run's outputs (time series, summary,
@@ -35,7 +35,8 @@ from pathlib import Path
 import numba
 import yaml
 
-from tiresnow.config import ConfigError, check_fidelity, config_hash, load_config, merge
+from tiresnow.config import ConfigError, config_hash, merge
+from tiresnow.checks import check_fidelity, load_config
 from tiresnow.dem.packing import load_bed
 from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
 from tiresnow.rigs.base import with_base

@@ -19,7 +19,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+from tiresnow.config import DEFAULT_CONFIG_PATH
+from tiresnow.checks import load_config
 from tiresnow.status import StatusError, dry_run_jobs
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -33,7 +33,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from snow_scan import cached_bed, parse_set  # noqa: E402
 
-from tiresnow.config import ConfigError, check_fidelity, load_config, merge  # noqa: E402
+from tiresnow.config import ConfigError, merge
+from tiresnow.checks import check_fidelity, load_config  # noqa: E402
 from tiresnow.rigs import make_tire_bed  # noqa: E402
 from tiresnow.rigs.snow import tire_geometry  # noqa: E402
 from tiresnow.rigs.tire import RAMP_S, build_tire_simulation, interval_vertical_force  # noqa: E402

@@ -14,7 +14,8 @@ import argparse
 
 import numba
 
-from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+from tiresnow.config import DEFAULT_CONFIG_PATH
+from tiresnow.checks import load_config
 from tiresnow.dem.packing import load_bed
 from tiresnow.rigs import make_tire_bed
 from tiresnow.rigs.base import with_base

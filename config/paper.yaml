@@ -4,7 +4,7 @@
 #   snakemake --profile profiles/slurm --configfile config/paper.yaml
 # Only the keys that differ from config/config.yaml are set here (the rest are merged in).
 # The bond and cohesion parameters were calibrated at the default resolution; recheck the
-# calibration targets (README, "The default snow") before trusting a paper-resolution study.
+# calibration targets (docs/results.md) before trusting a paper-resolution study.
 run: paper
 
 snow:

@@ -1,14 +1,17 @@
 # JSON schema (draft 2020-12, written in YAML) of the tiresnow study configuration.
 #
-# Checked by Snakemake's validate() in workflow/rules/common.smk and by tiresnow.config.load_config
-# (which also runs the cross-key checks listed in tiresnow/config.py). Every key is documented with
+# Checked by tiresnow.config.validate_schema (through tiresnow.checks.load_config, which then runs the
+# cross-key checks) and by Snakemake's validate() in workflow/rules/common.smk. Every key is documented with
 # its unit; SI throughout; the unit is also the key's suffix (_m, _N, _Pa, _s, _kg, _J_m3, ...).
-# Every key has a default equal to config/config.yaml (tests/workflow/test_config.py keeps them in
-# step), so a config file may set only the keys it changes. Unknown keys are errors.
+# This file is the one place of every key's default, range and doc, except the study's run name and
+# design (plate radii and loads, plate bed repeats, tire loads, slips and repeats, shear stresses),
+# which are config/config.yaml's and required here. Every config is an overlay on config/config.yaml
+# and may set only the keys it changes. Unknown keys are errors.
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: tiresnow study configuration
 type: object
 additionalProperties: false
+required: [run]   # the run and the design: config/config.yaml
 default: {}
 properties:
 
@@ -17,7 +20,6 @@ properties:
     type: string
     pattern: "^[A-Za-z0-9][A-Za-z0-9_.-]*$"
     maxLength: 64
-    default: default
 
   snow:
     description: "The DEM snow: spherical grains with Hertz-Mindlin contact, rolling resistance, SJKR cohesion and sintered parallel bonds."
@@ -267,6 +269,7 @@ properties:
     description: "Bekker flat-plate sinkage test (paper 2.3.1): rigid disks under ramped dead loads on a settled bed."
     type: object
     additionalProperties: false
+    required: [radii_m, loads_N, bed_repeats]   # the study's design: config/config.yaml
     default: {}
     properties:
       radii_m:
@@ -275,14 +278,12 @@ properties:
         items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0}
         minItems: 2
         uniqueItems: true
-        default: [0.10, 0.15, 0.20]
       loads_N:
         description: "Dead loads [N] (paper: 1-5 kN)."
         type: array
         items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+6}
         minItems: 2
         uniqueItems: true
-        default: [1000, 2000, 3000, 4000, 5000]
       bed_length_m:
         description: "Plate bed length (x) [m] (paper: 1.0)."
         type: number
@@ -314,7 +315,7 @@ properties:
         maximum: 1000.0
         default: 10.0
       symmetry:
-        description: "Simulated domain: none (the whole bed) or quarter (two frictionless mirror walls through the plate axis; measured: +35 % sinkage against the full bed, see README)."
+        description: "Simulated domain: none (the whole bed) or quarter (two frictionless mirror walls through the plate axis; measured: +35 % sinkage against the full bed, see docs/domain.md)."
         type: string
         enum: [none, quarter]
         default: none
@@ -369,7 +370,6 @@ properties:
         type: integer
         minimum: 1
         maximum: 100
-        default: 3
       tire_depth_series:
         description: "Run the plate design once more on a bed of the tire bed's depth (tire_test.bed_depth_m): the like-for-like Bekker law the models use with models.bekker_bed = tiredepth."
         type: boolean
@@ -407,6 +407,7 @@ properties:
     description: "Tire driven over the snow bed at a dead vertical load and a fixed slip (paper 2.3.2)."
     type: object
     additionalProperties: false
+    required: [loads_N, slips, repeats]   # the study's design: config/config.yaml
     default: {}
     properties:
       size_code:
@@ -425,20 +426,17 @@ properties:
         items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+5}
         minItems: 2
         uniqueItems: true
-        default: [3000, 4000, 5000]
       slips:
         description: "Longitudinal slips s = (omega R - v) / v [-] (paper: 0.05-0.15)."
         type: array
         items: {type: number, minimum: 0.0, maximum: 1.0}
         minItems: 2
         uniqueItems: true
-        default: [0.05, 0.08, 0.10, 0.12, 0.15]
       repeats:
         description: "Repeated runs per (load, slip) cell [-]; repeat k uses bed seed tire_test.seed + k, shared by all cells (paper: 15)."
         type: integer
         minimum: 1
         maximum: 1000
-        default: 15
       speed_m_s:
         description: "Ground speed v of the wheel centre [m/s] (paper: 3)."
         type: number
@@ -470,7 +468,7 @@ properties:
         maximum: 1000.0
         default: 20.0
       symmetry:
-        description: "Simulated domain: none (the whole width) or half (a frictionless mirror wall in the tire mid-plane; measured: +9.6 % sinkage against the full width, see README)."
+        description: "Simulated domain: none (the whole width) or half (a frictionless mirror wall in the tire mid-plane; measured: +9.6 % sinkage against the full width, see docs/domain.md)."
         type: string
         enum: [none, half]
         default: none
@@ -537,6 +535,7 @@ properties:
     description: "Direct-shear (shear box) test on the study's snow: Janosi-Hanamoto c, phi, K for the Wong-Reece and brush traction predictions."
     type: object
     additionalProperties: false
+    required: [normal_stresses_Pa]   # the study's design: config/config.yaml
     default: {}
     properties:
       enabled:
@@ -549,7 +548,6 @@ properties:
         items: {type: number, exclusiveMinimum: 0.0, maximum: 1.0e+7}
         minItems: 2
         uniqueItems: true
-        default: [25000, 50000, 100000, 150000]
       box_length_m:
         description: "Shear-box length along the shear [m]; fidelity floor 10 grain diameters."
         type: number
@@ -850,7 +848,7 @@ properties:
     default: {}
     properties:
       name:
-        description: "Name of the calibrated snow: the preset is written to config/snow/calibrated_<name>.yaml (its run: calibrated_<name>), the search under results/{run}/snow_calibration/<name>/."
+        description: "Name of the calibrated snow: the search and the preset calibrated_<name>.yaml (its run: calibrated_<name>) are written under results/{run}/snow_calibration/<name>/."
         type: string
         pattern: "^[a-z0-9][a-z0-9_]*$"
         maxLength: 48
@@ -965,7 +963,7 @@ properties:
         maximum: 1.0
         default: 0.1
       bed_length_m:
-        description: "Calibration plate bed length [m] (smaller than the paper's 1.0 m to keep evaluations cheap; the domain's effect is measured in docs/calibration.md)."
+        description: "Calibration plate bed length [m] (smaller than the paper's 1.0 m to keep evaluations cheap; the domain's effect is measured in docs/notes/calibration.md)."
         type: number
         minimum: 0.05
         maximum: 10.0
@@ -977,7 +975,7 @@ properties:
         maximum: 10.0
         default: 0.6
       plate_symmetry:
-        description: "none | quarter: the calibration plates on the full bed or on a mirrored quarter (cheaper, biased: README Domain)."
+        description: "none | quarter: the calibration plates on the full bed or on a mirrored quarter (cheaper, biased: docs/domain.md)."
         type: string
         enum: [none, quarter]
         default: none

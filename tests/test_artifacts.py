@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 from tiresnow import artifacts
-from tiresnow.config import load_config
+from tiresnow.checks import load_config
 from tiresnow.rigs import io
 
 CFG = load_config()

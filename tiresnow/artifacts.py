@@ -53,6 +53,7 @@ from pathlib import Path
 import numpy as np
 
 from tiresnow.config import config_hash
+from tiresnow.summaries import RECORDS
 
 __all__ = ["ArtifactError", "STUDY_SECTIONS", "FORMAT_VERSION", "study_hashes", "study_id", "provenance",
            "file_sha256", "read_bed", "read_bed_info", "check_drop", "read_summary", "read_timeseries",
@@ -367,15 +368,9 @@ def _check_keys(p, data, spec: Mapping, name, redo, where=""):
             raise ArtifactError(p, f"{label} = {v!r} is not text", redo)
 
 
-SUMMARY_KEYS = {
-    "tire_run": {"load_N": "number", "slip": "number", "repeat": "int", "steady": "bool", "sinkage_m": "number?",
-                 "vertical_force_N": "number?", "motion_resistance_N": "number?", "traction_N": "number?",
-                 "n_particles": "int", "sim_time_s": "number"},
-    "plate_run": {"radius_m": "number", "load_N": "number", "sinkage_m": "number", "equilibrium": "bool",
-                  "deep_bed": "bool", "bed_depth_m": "number", "n_particles": "int", "sim_time_s": "number"},
-    "shear_run": {"normal_stress_nominal_Pa": "number", "n_particles": "int", "sim_time_s": "number"},
-}
-"""The keys each run summary must have (more are welcome: the rigs add keys as they grow)."""
+SUMMARY_KEYS = {kind: rec.required() for kind, rec in RECORDS.items()}
+"""The keys each run summary must have, with their types (the ``required`` fields of
+:mod:`tiresnow.summaries`; a summary holds all of its record's fields)."""
 
 RUN_REDO = "redo that run"
 

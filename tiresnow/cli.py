@@ -131,7 +131,8 @@ def parser():
 
 
 def _config(paths):
-    from tiresnow.config import ConfigError, load_config
+    from tiresnow.config import ConfigError
+    from tiresnow.checks import load_config
 
     for p in map(Path, paths):
         _check_config_file(p)
@@ -230,7 +231,7 @@ def _main(args):
     if args.command == "view":
         from tiresnow.artifacts import check_recording, read_summary
         from tiresnow.rigs import view
-        from tiresnow.rigs.recording import find_rrd
+        from tiresnow.rigs.rrd import find_rrd
 
         try:
             rrd = find_rrd(args.run_dir)

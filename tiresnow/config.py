@@ -1,18 +1,17 @@
-"""The study configuration: load, deep-merge, validate against ``config/schema.yaml``, fill defaults.
+"""The study configuration as data: read YAML files (presets that ``extends:`` others), deep-merge,
+validate against ``config/schema.yaml``, fill its defaults, hash.
 
-A config is a plain nested dict (YAML), SI throughout, every key's unit in its name. Validation is
-JSON schema (draft 2020-12, the schema written in YAML) plus a few cross-key checks a schema cannot
-express (:func:`check_consistency`). Any problem raises :class:`ConfigError` with a one-line message
-that names the key path and, for a value out of range, the allowed range::
+A config is a plain nested dict (YAML), SI throughout, every key's unit in its name. The schema
+(JSON schema draft 2020-12, written in YAML) is the one place of each key's default, range and
+doc. Any problem raises :class:`ConfigError` with a one-line message that names the key path and,
+for a value out of range, the allowed range::
 
-    >>> load_config("config/config.yaml", overrides={"snow": {"particle_radius_m": -1}})
+    >>> validate_schema(merge(read_config(), {"snow": {"particle_radius_m": -1}}))
     ConfigError: snow.particle_radius_m = -1 is out of range; allowed: 0.0005 < value <= 0.05
 
-:func:`check_fidelity` adds the rigs' resolution floors (grains per plate, bed depth, contact
-length), so that a too-coarse study also stops before any job.
-
-Library code: no Snakemake import (the workflow calls :func:`validate_config` on Snakemake's
-``config`` before any job, and also runs Snakemake's own ``validate()`` on the same schema).
+A leaf: it imports nothing of tiresnow. The checks across sections (cross-key consistency, the
+rigs' fidelity floors) need the rigs and live above them, in :mod:`tiresnow.checks`, whose
+:func:`~tiresnow.checks.load_config` is the one entry point that does everything.
 """
 
 from __future__ import annotations
@@ -33,9 +32,11 @@ SCHEMA_PATH = ROOT / "config" / "schema.yaml"
 DEFAULT_CONFIG_PATH = ROOT / "config" / "config.yaml"
 
 __all__ = [
-    "ConfigError", "load_config", "validate_config", "merge", "load_schema", "defaults",
-    "config_hash", "check_consistency", "check_fidelity", "SCHEMA_PATH", "DEFAULT_CONFIG_PATH",
+    "ConfigError", "read_config", "read_file", "validate_schema", "merge", "load_schema", "config_hash",
+    "range_text", "error_order", "SCHEMA_PATH", "DEFAULT_CONFIG_PATH", "EXTENDS",
 ]
+
+EXTENDS = "extends"  # a file's key naming the file(s) it is an overlay on
 
 
 class ConfigError(ValueError):
@@ -82,16 +83,60 @@ def _read_yaml(path) -> dict:
     return dict(data)
 
 
+def read_file(path, _chain: tuple = ()) -> dict:
+    """One config file with the files it ``extends:`` (a path or a list of paths, relative to its own
+    folder) merged under it, in order, recursively. The result has no ``extends`` key."""
+    path = Path(path)
+    here = path.resolve()
+    if here in _chain:
+        loop = " -> ".join(str(p) for p in (*_chain, here))
+        raise ConfigError(f"config file {path}: {EXTENDS} runs in a circle ({loop})", EXTENDS)
+    data = _read_yaml(path)
+    bases = data.pop(EXTENDS, [])
+    bases = [bases] if isinstance(bases, str) else bases
+    if not isinstance(bases, list) or not all(isinstance(b, str) and b for b in bases):
+        raise ConfigError(f"config file {path}: {EXTENDS} must be a file name or a list of file names, "
+                          f"got {bases!r}", EXTENDS)
+    out: dict = {}
+    for base in bases:
+        target = path.parent / base
+        if not target.is_file():
+            raise ConfigError(f"config file {path}: {EXTENDS}: {base} is not a file (looked for {target})", EXTENDS)
+        out = merge(out, read_file(target, (*_chain, here)))
+    return merge(out, data)
+
+
+def read_config(*paths, overrides: Mapping | None = None, base=DEFAULT_CONFIG_PATH) -> dict:
+    """The config as given, not yet validated or filled: ``base`` (``config/config.yaml``, the
+    study's run and design, as the Snakefile's ``configfile``), then each of ``paths`` read with
+    :func:`read_file`, deep-merged in order, then ``overrides`` (a nested dict). A path that is
+    ``base`` is not read twice. ``base=None`` reads only ``paths``."""
+    files = [base] if base is not None else []
+    files += [p for p in paths if base is None or Path(p).resolve() != Path(base).resolve()]
+    cfg: dict = {}
+    for p in files:
+        cfg = merge(cfg, read_file(p))
+    if overrides:
+        cfg = merge(cfg, overrides)
+    return cfg
+
+
 def _with_defaults(validator_class):
     """A validator that fills each missing property with a copy of its schema default before
-    checking it (nested objects with ``default: {}`` are created, then filled in turn)."""
+    checking it (nested objects with ``default: {}`` are created, then filled in turn; a mapping
+    given in part gets the rest of its mapping default)."""
     check_properties = validator_class.VALIDATORS["properties"]
 
     def properties(validator, props, instance, schema):
         if isinstance(instance, dict):
             for name, sub in props.items():
-                if "default" in sub and name not in instance:
+                if "default" not in sub:
+                    continue
+                if name not in instance:
                     instance[name] = copy.deepcopy(sub["default"])
+                elif isinstance(instance[name], dict) and isinstance(sub["default"], dict):
+                    for key, value in sub["default"].items():  # a partial mapping: the rest of its default
+                        instance[name].setdefault(key, copy.deepcopy(value))
         yield from check_properties(validator, props, instance, schema)
 
     return validators.extend(validator_class, {"properties": properties})
@@ -111,7 +156,8 @@ def _fmt(x) -> str:
     return f"{x:g}" if isinstance(x, float) else repr(x) if isinstance(x, str) else str(x)
 
 
-def _range(schema: Mapping) -> str:
+def range_text(schema: Mapping) -> str:
+    """A schema's numeric range as text: ``0.0005 < value <= 0.05``."""
     lo = hi = ""
     if "minimum" in schema:
         lo = f"{_fmt(schema['minimum'])} <= "
@@ -138,10 +184,10 @@ def _describe(err: jsonschema.ValidationError) -> ConfigError:
         where = _key_path([*err.absolute_path, key])
         return ConfigError(f"{where}: unknown key{hint}; allowed keys here: {', '.join(allowed)}", where)
     if kind in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
-        return ConfigError(f"{path} = {value} is out of range; allowed: {_range(sch)}", path)
+        return ConfigError(f"{path} = {value} is out of range; allowed: {range_text(sch)}", path)
     if kind == "type":
         want = sch["type"]
-        rng = f" with {_range(sch)}" if any(k in sch for k in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum")) else ""
+        rng = f" with {range_text(sch)}" if any(k in sch for k in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum")) else ""
         hint = ""
         if isinstance(v, str) and want in ("number", "integer"):
             try:
@@ -155,10 +201,13 @@ def _describe(err: jsonschema.ValidationError) -> ConfigError:
     if kind == "oneOf":
         opts = []
         for alt in sch["oneOf"]:
-            opts.append(repr(alt["const"]) if "const" in alt else f"a {alt.get('type')} with {_range(alt)}")
+            opts.append(repr(alt["const"]) if "const" in alt else f"a {alt.get('type')} with {range_text(alt)}")
         return ConfigError(f"{path} = {value} is not allowed; allowed: {' or '.join(opts)}", path)
     if kind == "required":
-        return ConfigError(f"{path}: {err.message}", path)
+        missing = [k for k in sch.get("required", []) if isinstance(v, dict) and k not in v] or ["?"]
+        where = _key_path([*err.absolute_path, missing[0]])
+        return ConfigError(f"{where}: missing, and it has no default (config/config.yaml gives the run name "
+                           f"and the study's design)", where)
     if kind in ("minItems", "maxItems"):
         n = sch.get(kind)
         return ConfigError(f"{path} has {len(v)} item(s); {'at least' if kind == 'minItems' else 'at most'} {n} needed", path)
@@ -169,113 +218,25 @@ def _describe(err: jsonschema.ValidationError) -> ConfigError:
     return ConfigError(f"{path}: {err.message}", path)
 
 
-def _error_order(err):
+def error_order(err):
+    """Sort key of schema errors: the shallowest key path first, then by name."""
     return (len(list(err.absolute_path)), list(map(str, err.absolute_path)))
 
 
-def check_consistency(cfg: Mapping, schema: Mapping | None = None) -> None:
-    """Cross-key checks a schema cannot state; raises :class:`ConfigError` naming the key. The
-    ``calibration`` section's (:func:`tiresnow.calibration.check_calibration`) run each moving
-    parameter's bounds through the schema and the study's checks."""
-    _check_study(cfg)
-    if "calibration" in cfg:
-        from tiresnow.calibration.parameters import check_calibration
-
-        check_calibration(cfg, _check_study, schema)
-
-
-def _check_study(cfg: Mapping) -> None:
-    from tiresnow.terramechanics import parse_tire_size
-
-    pt = cfg["plate_test"]
-    span = min(pt["bed_length_m"], pt["bed_width_m"])
-    if 2.0 * max(pt["radii_m"]) >= span:
-        raise ConfigError(
-            f"plate_test.radii_m: the largest plate (diameter {2 * max(pt['radii_m']):g} m) must be narrower than "
-            f"the plate bed (min(bed_length_m, bed_width_m) = {span:g} m)", "plate_test.radii_m")
-    sn = cfg["snow"]
-    if sn["sinter_strength_Pa"] > 0 and not sn["sinter_strength_Pa"] < sn["yield_pressure_Pa"]:
-        raise ConfigError(
-            f"snow.sinter_strength_Pa = {sn['sinter_strength_Pa']:g} must be 0 or below snow.yield_pressure_Pa = "
-            f"{sn['yield_pressure_Pa']:g} (a neck stronger than the grain would crush its own contact)",
-            "snow.sinter_strength_Pa")
-    if sn["removed_fraction"] > 0 and not sn["bonds"]["enabled"]:
-        raise ConfigError("snow.removed_fraction > 0 needs snow.bonds.enabled: true (an unbonded skeleton "
-                          "falls together)", "snow.removed_fraction")
-    if cfg["models"]["bekker_bed"] == "tiredepth" and not pt["tire_depth_series"]:
-        raise ConfigError("models.bekker_bed = tiredepth needs plate_test.tire_depth_series: true (or set "
-                          "models.bekker_bed: standard)", "models.bekker_bed")
-    tt = cfg["tire_test"]
-    try:
-        tire = parse_tire_size(tt["size_code"])
-    except ValueError as err:
-        raise ConfigError(f"tire_test.size_code: {err}", "tire_test.size_code") from None
-    if tire.width >= tt["bed_width_m"]:
-        raise ConfigError(
-            f"tire_test.bed_width_m = {tt['bed_width_m']:g} must exceed the tire width {tire.width:g} m "
-            f"of {tt['size_code']!r}", "tire_test.bed_width_m")
-
-
-def validate_config(cfg: Mapping, schema: Mapping | None = None) -> dict:
-    """Validate ``cfg``, returning a copy with every missing key filled from the schema defaults.
-    Raises :class:`ConfigError` (one line, the first problem by key path, and how many more)."""
+def validate_schema(cfg: Mapping, schema: Mapping | None = None) -> dict:
+    """Validate ``cfg`` against the schema, returning a copy with every missing key filled from the
+    schema defaults. Raises :class:`ConfigError` (one line, the first problem by key path, and how
+    many more). The checks across sections are :func:`tiresnow.checks.validate_config`'s."""
     schema = load_schema() if schema is None else schema
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"<top level>: a config must be a mapping, got {type(cfg).__name__}")
     out = copy.deepcopy(dict(cfg))
-    errors = sorted(_FillingValidator(schema).iter_errors(out), key=_error_order)
+    errors = sorted(_FillingValidator(schema).iter_errors(out), key=error_order)
     if errors:
         first = _describe(errors[0])
         more = f" (and {len(errors) - 1} more problem{'s' if len(errors) > 2 else ''})" if len(errors) > 1 else ""
         raise ConfigError(f"{first}{more}", first.path)
-    check_consistency(out, schema)
     return out
-
-
-def load_config(*paths, overrides: Mapping | None = None, schema_path=SCHEMA_PATH) -> dict:
-    """Read YAML config files (default: ``config/config.yaml``), deep-merge them in order, apply
-    ``overrides`` (a nested dict) last, validate and fill defaults. Returns a plain nested dict."""
-    paths = paths or (DEFAULT_CONFIG_PATH,)
-    cfg: dict = {}
-    for p in paths:
-        cfg = merge(cfg, _read_yaml(p))
-    if overrides:
-        cfg = merge(cfg, overrides)
-    return validate_config(cfg, load_schema(schema_path))
-
-
-def defaults(schema: Mapping | None = None) -> dict:
-    """The configuration made only of schema defaults."""
-    return validate_config({}, schema)
-
-
-def check_fidelity(cfg: Mapping) -> None:
-    """The rigs' fidelity floors and contact-model validity (:func:`tiresnow.rigs.check_fidelity`)
-    as a :class:`ConfigError` on ``snow.particle_radius_m`` (or on the cohesion key at fault).
-    Imports the rigs (and the DEM engine) lazily."""
-    from tiresnow.rigs import check_fidelity as rig_check
-
-    try:
-        rig_check(cfg)
-    except ValueError as err:
-        head = str(err).split(":", 1)[0]
-        raise ConfigError(str(err), head if head.endswith("_J_m3") else "snow.particle_radius_m") from None
-    if "calibration" in cfg:  # the calibration plates and bed (tiresnow/calibration/evaluate.py)
-        from tiresnow.calibration.evaluate import calibration_rig_config
-
-        try:
-            rig_check(calibration_rig_config(cfg), ("plate",))
-        except ValueError as err:
-            msg = str(err).replace("plate_test.radii_m", "calibration plate radii").replace(
-                "plate_test.bed_depth_m", "calibration.target.depth_m")
-            raise ConfigError(f"calibration: {msg}", "calibration.target") from None
-    if cfg.get("shear_test", {}).get("enabled"):  # the shear box's own floors (tiresnow/rigs/shear.py)
-        from tiresnow.rigs.shear import check_shear_fidelity
-
-        try:
-            check_shear_fidelity(cfg)
-        except ValueError as err:
-            raise ConfigError(str(err), str(err).split(" ", 1)[0]) from None
 
 
 def config_hash(cfg: Mapping) -> str:

@@ -12,7 +12,7 @@
 # snow that stood at its depth. The load-frame damper is scaled to these light loads (the default
 # 3000 N s/m is for 1-5 kN: at 50-200 N it holds the plate at F/c = 17-67 mm/s for longer than a run;
 # 200 N s/m is about critical for a 10 kg plate on ~1 kN/m of soft snow). What came out:
-# docs/calibration.md, "A real case: Wong's natural snow". Keys not set here come from config/config.yaml.
+# docs/notes/calibration.md, "A real case: Wong's natural snow". Keys not set here come from config/config.yaml.
 run: wong_us_snow
 plate_test: {max_time_s: 1.5, damping_N_s_m: 200.0}
 calibration:
@@ -20,7 +20,6 @@ calibration:
   target:
     bulk_density_kg_m3: 250.0
     depth_m: 0.3
-    source: bekker
     bekker: {k_c_N_m_n1: 4.37e+3, k_phi_N_m_n2: 1.9672e+5, n: 1.6, radii_m: [0.07, 0.10], loads_N: [50, 200]}
   parameters:
     - {key: snow.bonds.tensile_strength_Pa, low: 3.0e+4, high: 3.0e+5, scale: log, tied: [snow.bonds.shear_strength_Pa]}
@@ -30,4 +29,4 @@ calibration:
   bed_length_m: 0.36
   bed_width_m: 0.36
   plate_symmetry: quarter
-  search: {evaluations: 12, batch: 2, initial: 6}
+  search: {evaluations: 12}

@@ -9,7 +9,7 @@ plate_test:
   load_ramp_s: 0.1
 
 calibration:
-  name: ci_tiny                   # -> config/snow/calibrated_ci_tiny.yaml (.ci/calibrate removes it)
+  name: ci_tiny                   # -> results/calibrate_ci/snow_calibration/ci_tiny/calibrated_ci_tiny.yaml
   target:
     depth_m: 0.085
     bekker:
@@ -21,4 +21,3 @@ calibration:
   search:
     evaluations: 4
     initial: 2
-    batch: 2

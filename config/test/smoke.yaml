@@ -2,12 +2,12 @@
 # 2 plate radii x 2 loads on the protocol bed and on the tire-depth bed (+ the deep-bed control),
 # 2 loads x 2 slips x 2 repeats of the tire (+ its deep-bed control), 2 shear-box runs.
 # Large grains, small beds, short travel - but still above the rigs' fidelity floors.
-# Its numbers test the plumbing, not the snow. Keys not set here come from config/config.yaml.
+# Its numbers test the plumbing, not the snow. Keys not set here are config/config.yaml's and the
+# schema's defaults (the plates' tire-depth series, the tire's 1.0 m bed and 0.45 m of travel included).
 run: smoke
 
-snow:
-  particle_radius_m: 0.007        # the coarsest the tire's contact-length floor allows (8 diameters over
-                                  # the contact at 21 mm sinkage: r <= 0.0071 m); beds stay small instead
+# The snow is the default's: its 7 mm grains are the coarsest the tire's contact-length floor allows
+# (8 diameters over the contact at 21 mm sinkage: r <= 0.0071 m), so the beds stay small instead.
 
 plate_test:
   radii_m: [0.10, 0.15]
@@ -19,19 +19,15 @@ plate_test:
   equilibrium_speed_m_s: 0.005    # smoke tests the plumbing, and every fit needs >= 2 radii at rest
   equilibrium_force_tolerance: 0.05
   bed_repeats: 1                  # one protocol bed (the default's 3 bootstrap over beds; CI keeps it small)
-  tire_depth_series: true         # + 4 runs on a bed of the tire bed's depth (the like-for-like Bekker law)
   unload: {max_time_s: 0.15}      # the unload step (k_u): short, the smoke tests its plumbing
 
 tire_test:
   loads_N: [3000, 5000]           # the paper's extremes, so summary.md can put its medians beside ours
   slips: [0.05, 0.15]
   repeats: 2
-  bed_length_m: 1.0
   bed_width_m: 0.3
   bed_depth_m: 0.09                # differs from the plate bed's 0.1 m, so the tire-depth plate bed is its own;
                                   # >= 6 grain diameters (0.084 m)
-  travel_m: 0.45                  # fits the 1.0 m bed (the rig starts the tire 0.6 R in and needs R at the end);
-                                  # 0.15 s of driving, so a steady window can be found
   steady_window_s: 0.05           # the default 0.1 s window needs a longer drive
   steady_drift_fraction: 0.1      # the old bound, max(10 % of the mean, half a grain) = 3.5 mm: this short,
   steady_drift_grain_fraction: 0.5   # shallow bed still creeps (measured at 5 kN: 1.2-1.3 mm over the last

@@ -1,7 +1,7 @@
 # The study on the calibrated Wong snow, a reduced design, given after the preset:
 #   snakemake --cores 2 --configfile config/snow/calibrated_wong_us_snow.yaml config/test/wong_reduced.yaml
 # Plates: 2 radii x 2 loads on one 0.6 m protocol bed and on the tire-depth bed (+ the deep control);
-# tire: 2 loads x 2 slips x 1 repeat (+ its deep control). Measured in docs/calibration.md section 8
+# tire: 2 loads x 2 slips x 1 repeat (+ its deep control). Measured in docs/notes/calibration.md section 8
 # ("The study on the calibrated preset"). Keys not set here come from config/config.yaml.
 run: wong_reduced
 

@@ -6,15 +6,14 @@ from __future__ import annotations
 import math
 import re
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
 from tiresnow.calibration import bekker_sinkage, target_from_config
 from tiresnow.calibration.evaluate import calibration_rig_config, shares_bed
-from tiresnow.config import DEFAULT_CONFIG_PATH, ROOT, ConfigError, check_fidelity, load_config
+from tiresnow.config import DEFAULT_CONFIG_PATH, ROOT, ConfigError
+from tiresnow.checks import check_fidelity, load_config
 
 
 POINTS = [{"radius_m": 0.1, "load_N": 1000, "sinkage_m": 0.004}, {"radius_m": 0.1, "pressure_Pa": 95492.97, "sinkage_m": 0.012},
@@ -71,12 +70,6 @@ def test_calibration_targets_are_valid_overlays(target):
     assert cfg["calibration"]["name"] != "paper_protocol"
 
 
-def test_the_default_snow_preset_is_the_default_snow():
-    raw = yaml.safe_load(DEFAULT_CONFIG_PATH.read_text())
-    preset = yaml.safe_load((ROOT / "config" / "snow" / "pressure_sintered.yaml").read_text())
-    assert preset["snow"] == raw["snow"]
-
-
 def test_the_bed_is_shared_only_when_the_parameters_only_rebond_it():
     assert shares_bed(load_config())
     cfg = load_config(overrides={"calibration": {"parameters": [
@@ -101,7 +94,7 @@ def test_calibrate_snow_is_rounds_of_jobs():
 
 @pytest.mark.parametrize("preset", ["compacting.yaml", "compacting_stiff.yaml"])
 def test_the_compacting_presets_sinter_inside_hertz_on_a_frozen_base(preset):
-    """config/snow/compacting*.yaml (docs/calibration.md section 9) are valid studies at or above the
+    """config/snow/compacting*.yaml (docs/notes/calibration.md section 9) are valid studies at or above the
     paper's grain modulus, not the default, and their grains sinter at overlaps where Hertz still
     holds: two of their grains pressed to delta/R* = 0.01 reach the sintering pressure by the
     engine's own search, at 0.8 of the threshold's overlap they do not."""

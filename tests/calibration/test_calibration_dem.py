@@ -21,7 +21,8 @@ from tiresnow.calibration import local_fit, new_state, parameters_from_config, r
 from tiresnow.calibration.evaluate import calibration_rig_config, run_evaluation  # noqa: E402
 from tiresnow.calibration.search import best  # noqa: E402
 from tiresnow.calibration.targets import PlateTarget  # noqa: E402
-from tiresnow.config import DEFAULT_CONFIG_PATH, load_config  # noqa: E402
+from tiresnow.config import DEFAULT_CONFIG_PATH
+from tiresnow.checks import load_config  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 

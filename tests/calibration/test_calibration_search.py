@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 import pytest
+import yaml
 
 pytest.importorskip("bayes_opt")
 
@@ -126,7 +127,8 @@ def test_too_few_evaluations_for_an_interval_is_refused():
 
 def test_the_preset_is_a_valid_overlay_with_the_best_snow(recovered, tmp_path):
     from tiresnow.calibration.report import fit_summary, preset_text, report_text
-    from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+    from tiresnow.config import DEFAULT_CONFIG_PATH
+    from tiresnow.checks import load_config
 
     tgt, state, _, _ = recovered
     base = load_config()
@@ -135,6 +137,9 @@ def test_the_preset_is_a_valid_overlay_with_the_best_snow(recovered, tmp_path):
     preset.write_text(preset_text(base, summary, "calibrated_x", base["calibration"]))
     cfg = load_config(DEFAULT_CONFIG_PATH, preset)
     assert cfg["run"] == "calibrated_x"
+    written = yaml.safe_load(preset.read_text())["snow"]
+    assert set(written) == {"bonds", "pressure_sintering"}  # the two moving keys; nothing that equals a default
+    assert {k for k, v in cfg["snow"].items() if v != base["snow"][k]} <= set(written)
     for key, value in best(state)["values"].items():
         section, *rest = key.split(".")
         node = cfg[section]
@@ -212,7 +217,7 @@ def test_a_bed_that_does_not_pack_is_a_failed_evaluation_not_a_failed_job(monkey
     """The real packing failure (a bed stopped before it came to rest) through run_evaluation."""
     import tiresnow.rigs
     from tiresnow.calibration.evaluate import calibration_rig_config, run_evaluation
-    from tiresnow.config import load_config
+    from tiresnow.checks import load_config
     from tiresnow.dem import Material
     from tiresnow.dem.packing import pack_bed
 
@@ -236,7 +241,7 @@ def test_a_skeleton_that_collapsed_while_packed_is_a_failed_evaluation(monkeypat
 
     import tiresnow.calibration.evaluate as evaluate
     import tiresnow.rigs
-    from tiresnow.config import load_config
+    from tiresnow.checks import load_config
 
     tgt = target()
     plates = []

@@ -1,6 +1,6 @@
 import pytest
 
-from tiresnow.config import load_config
+from tiresnow.checks import load_config
 
 
 def small_config(**overrides):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import tiresnow.dem as dem
-from tiresnow.config import load_config
+from tiresnow.checks import load_config
 from tiresnow.dem import BondModel
 from tiresnow.dem.packing import Bed
 from tiresnow.rigs.base import ANCHOR_GAP, add_bed, base_bond, base_spec, check_base, with_base

@@ -127,7 +127,7 @@ def write_run(directory: Path, summary: dict, series: pd.DataFrame, cfg=None):
     """A run directory as the rigs write it, with the summary's provenance record (the study
     sections of ``cfg``, default: config/config.yaml's) and the time series' hash."""
     from tiresnow import artifacts
-    from tiresnow.config import load_config
+    from tiresnow.checks import load_config
 
     directory.mkdir(parents=True, exist_ok=True)
     series.to_csv(directory / "timeseries.csv", index=False)

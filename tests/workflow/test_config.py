@@ -9,12 +9,19 @@ import pytest
 import yaml
 
 from tiresnow.config import (
-    DEFAULT_CONFIG_PATH, ROOT, SCHEMA_PATH, ConfigError, config_hash, defaults, load_config, load_schema, merge,
-    validate_config,
+    DEFAULT_CONFIG_PATH, ROOT, SCHEMA_PATH, ConfigError, config_hash, load_schema, merge, read_config, read_file,
+    validate_schema,
 )
+from tiresnow.calibration.parameters import get_key
+from tiresnow.checks import load_config, validate_config
 
 RAW = yaml.safe_load(DEFAULT_CONFIG_PATH.read_text())
 SCHEMA = load_schema()
+FULL = load_config()
+DESIGN = {"run", "plate_test.radii_m", "plate_test.loads_N", "plate_test.bed_repeats", "tire_test.loads_N",
+          "tire_test.slips", "tire_test.repeats", "shear_test.normal_stresses_Pa"}
+OVERLAYS = sorted(p.relative_to(ROOT / "config").as_posix() for p in (ROOT / "config").rglob("*.yaml")
+                  if p.name not in ("config.yaml", "schema.yaml"))
 
 
 def _walk(schema, path=""):
@@ -40,9 +47,65 @@ def _leaves(d, path=""):
             yield p, v
 
 
-def test_defaults_equal_config_yaml():
-    assert defaults() == RAW
-    assert load_config() == RAW
+def test_config_yaml_holds_the_run_and_the_design_and_they_have_no_other_default():
+    assert dict(_leaves(RAW)).keys() == DESIGN
+    assert len(DEFAULT_CONFIG_PATH.read_text().splitlines()) <= 40
+    documented = dict(_walk(SCHEMA))
+    for key in DESIGN:
+        assert "default" not in documented[key], f"{key}: its value is config/config.yaml's, not the schema's"
+    assert load_config() == validate_schema(RAW)
+    without_slips = dict(RAW, tire_test={k: v for k, v in RAW["tire_test"].items() if k != "slips"})
+    with pytest.raises(ConfigError, match=r"^tire_test.slips: missing, and it has no default"):
+        validate_schema(without_slips)
+
+
+@pytest.mark.parametrize("name", OVERLAYS)
+def test_no_overlay_key_restates_the_value_beneath_it(name):
+    """A preset or study config sets only what it changes: every key differs from the value the
+    config would have without the file (config/config.yaml, the schema defaults, the files the
+    overlay extends)."""
+    path = ROOT / "config" / name
+    bases = yaml.safe_load(path.read_text()).get("extends", [])
+    beneath = load_config(*[path.parent / b for b in ([bases] if isinstance(bases, str) else bases)])
+    own = yaml.safe_load(path.read_text())
+    own.pop("extends", None)
+    same = [k for k, v in _leaves(own) if get_key(beneath, k) == v]
+    assert not same, f"config/{name} restates {same}"
+
+
+def test_a_preset_stacks_on_the_preset_it_extends(tmp_path):
+    (tmp_path / "a.yaml").write_text("run: a\nsnow: {friction: 0.4, restitution: 0.2}\n")
+    (tmp_path / "b.yaml").write_text("extends: a.yaml\nrun: b\nsnow: {friction: 0.6}\n")
+    (tmp_path / "c.yaml").write_text("extends: [b.yaml]\nsnow: {rolling_friction: 0.2}\n")
+    cfg = load_config(tmp_path / "c.yaml")
+    assert (cfg["run"], cfg["snow"]["friction"], cfg["snow"]["restitution"], cfg["snow"]["rolling_friction"]) == \
+        ("b", 0.6, 0.2, 0.2)
+    assert "extends" not in cfg
+    # a later file overrides the whole chain of an earlier one, as --configfile does
+    (tmp_path / "d.yaml").write_text("snow: {restitution: 0.5}\n")
+    assert load_config(tmp_path / "c.yaml", tmp_path / "d.yaml")["snow"]["restitution"] == 0.5
+    assert read_file(tmp_path / "b.yaml") == {"run": "b", "snow": {"friction": 0.6, "restitution": 0.2}}
+
+
+def test_compacting_stiff_is_compacting_with_five_keys_changed():
+    stiff = load_config(ROOT / "config/snow/compacting_stiff.yaml")
+    soft = load_config(ROOT / "config/snow/compacting.yaml")
+    diff = {k for k, v in _leaves(stiff) if get_key(soft, k) != v}
+    assert diff == {"run", "snow.young_modulus_Pa", "snow.bonds.tensile_strength_Pa", "snow.bonds.shear_strength_Pa",
+                    "snow.base.strength_Pa"}
+
+
+@pytest.mark.parametrize("files, match", [
+    ({"a.yaml": "extends: b.yaml\n", "b.yaml": "extends: a.yaml\n"}, r"extends runs in a circle"),
+    ({"a.yaml": "extends: nowhere.yaml\n"}, r"extends: nowhere.yaml is not a file"),
+    ({"a.yaml": "extends: {x: 1}\n"}, r"extends must be a file name or a list of file names"),
+])
+def test_a_bad_extends_is_refused_in_one_line(tmp_path, files, match):
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+    with pytest.raises(ConfigError, match=match) as info:
+        load_config(tmp_path / "a.yaml")
+    assert "\n" not in str(info.value)
 
 
 def test_every_key_is_in_the_schema_and_documented():
@@ -51,7 +114,8 @@ def test_every_key_is_in_the_schema_and_documented():
         assert path in documented, f"{path} in config.yaml but not in the schema"
     for path, sub in documented.items():
         assert sub.get("description"), f"{path} has no description"
-        assert "default" in sub or path.count(".") == 2, f"{path} has no default"
+        assert "default" in sub or path in DESIGN or path.startswith("contact.") or \
+            path.startswith("calibration.target.bekker."), f"{path} has no default"
         if sub.get("type") == "object":
             assert sub.get("additionalProperties") is False, f"{path} allows unknown keys"
         if sub.get("type") in ("number", "integer"):
@@ -78,7 +142,7 @@ def test_study_configs_validate(name):
 
 
 def test_smoke_config_passes_the_rig_fidelity_floors():
-    from tiresnow.config import check_fidelity
+    from tiresnow.checks import check_fidelity
 
     check_fidelity(load_config(DEFAULT_CONFIG_PATH, ROOT / "config" / "test" / "smoke.yaml"))
     with pytest.raises(ConfigError, match="snow.particle_radius_m.*fidelity floor"):
@@ -90,7 +154,7 @@ def test_smoke_config_passes_the_rig_fidelity_floors():
     ({"contact": {"snow_steel": {"cohesion_energy_density_J_m3": 1e6}}},
      "contact.snow_steel.cohesion_energy_density_J_m3")])
 def test_a_cohesion_beyond_the_contact_model_is_refused_naming_its_key(override, key):
-    from tiresnow.config import check_fidelity
+    from tiresnow.checks import check_fidelity
 
     with pytest.raises(ConfigError, match=rf"^{key}: .*keep it <= .* J/m\^3") as info:
         check_fidelity(load_config(overrides=override))
@@ -157,7 +221,11 @@ def test_partial_config_gets_defaults(tmp_path):
     cfg = load_config(f)
     assert cfg["run"] == "mini" and cfg["tire_test"]["repeats"] == 2
     assert cfg["tire_test"]["slips"] == RAW["tire_test"]["slips"]
-    assert cfg["snow"]["bonds"] == RAW["snow"]["bonds"]
+    assert cfg["snow"]["bonds"] == FULL["snow"]["bonds"]
+    # a mapping given in part gets the rest of its mapping default
+    f.write_text("run: mini\ncontact:\n  snow_rubber: {friction: 0.7}\n")
+    pair = load_config(f)["contact"]["snow_rubber"]
+    assert pair == dict(FULL["contact"]["snow_rubber"], friction=0.7)
 
 
 def test_merge_is_deep_and_does_not_mutate():
@@ -168,14 +236,15 @@ def test_merge_is_deep_and_does_not_mutate():
 
 
 def test_validate_does_not_mutate_its_input():
-    cfg = {"run": "x"}
+    cfg = read_config()
+    before = copy.deepcopy(cfg)
     validate_config(cfg)
-    assert cfg == {"run": "x"}
+    assert cfg == before
 
 
 def test_config_hash_is_canonical():
-    a = copy.deepcopy(RAW)
-    b = dict(reversed(list(copy.deepcopy(RAW).items())))
+    a = copy.deepcopy(FULL)
+    b = dict(reversed(list(copy.deepcopy(FULL).items())))
     assert config_hash(a) == config_hash(b)
     b["snow"]["friction"] = 0.51
     assert config_hash(a) != config_hash(b)
@@ -185,8 +254,8 @@ def test_snakemake_validate_agrees():
     from snakemake.exceptions import WorkflowError
     from snakemake.utils import validate
 
-    cfg = {"run": "x"}
+    cfg = copy.deepcopy(RAW)
     validate(cfg, str(SCHEMA_PATH))
-    assert cfg["snow"]["particle_radius_m"] == RAW["snow"]["particle_radius_m"]
+    assert cfg["snow"]["particle_radius_m"] == FULL["snow"]["particle_radius_m"]
     with pytest.raises(WorkflowError):
         validate({"snow": {"particle_radius_m": -1}}, str(SCHEMA_PATH))

@@ -9,7 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from tiresnow.config import DEFAULT_CONFIG_PATH, load_config
+from tiresnow.config import DEFAULT_CONFIG_PATH
+from tiresnow.checks import load_config
 from tiresnow.status import (Job, dry_run_jobs, format_status, invocation_of, last_progress, parse_dry_run,
                              status, study_status)
 

@@ -10,7 +10,8 @@ import pandas as pd
 import pytest
 
 from tiresnow.analysis import study
-from tiresnow.config import config_hash, load_config
+from tiresnow.config import config_hash
+from tiresnow.checks import load_config
 
 from conftest import POWER, SOIL, TIRE, plate_summaries, tire_summaries
 

@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from tiresnow.artifacts import provenance
-from tiresnow.config import load_config
+from tiresnow.checks import load_config
 
 from conftest import plate_summaries, plate_timeseries, shear_runs, tire_summaries, tire_timeseries, write_run
 

@@ -25,9 +25,13 @@ import numpy as np
 from scipy import stats
 
 from .parameters import Parameter
-from .search import succeeded
 
-__all__ = ["local_fit"]
+__all__ = ["local_fit", "succeeded"]
+
+
+def succeeded(evaluations) -> list[dict]:
+    """The evaluations that measured a response (not ``failed``)."""
+    return [e for e in evaluations if not e.get("failed")]
 
 
 def local_fit(state, confidence: float = 0.95, neighbours: int | None = None) -> dict:

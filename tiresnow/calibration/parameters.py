@@ -136,7 +136,7 @@ def check_calibration(cfg, check_study, schema=None) -> None:
     (read when not given). Raises ``ConfigError``."""
     from jsonschema import Draft202012Validator
 
-    from tiresnow.config import ConfigError, _error_order, _range, load_schema
+    from tiresnow.config import ConfigError, error_order, load_schema, range_text
 
     cal = cfg["calibration"]
     params = parameters_from_config(cal)
@@ -172,9 +172,9 @@ def check_calibration(cfg, check_study, schema=None) -> None:
             try:
                 for key in p.keys:
                     sub = _key_schema(schema, key)
-                    errors = sorted(Draft202012Validator(sub).iter_errors(float(bound)), key=_error_order) if sub else []
+                    errors = sorted(Draft202012Validator(sub).iter_errors(float(bound)), key=error_order) if sub else []
                     if errors:
-                        raise ConfigError(f"{key} = {bound:g} is out of range; allowed: {_range(sub)}", key)
+                        raise ConfigError(f"{key} = {bound:g} is out of range; allowed: {range_text(sub)}", key)
                 check_study(trial)
             except ConfigError as err:
                 what = " / ".join(p.keys)

@@ -1,10 +1,10 @@
 """What a calibration hands on: the preset overlay, the fit (JSON and a readable report), a figure.
 
-The preset (``config/snow/calibrated_<name>.yaml``) is an overlay for the study:
-``snakemake --cores 2 --configfile config/snow/calibrated_<name>.yaml``. It holds the whole
-``snow`` section the calibration ran with, the moving parameters at the best evaluation, so the
-study runs on exactly the calibrated snow whatever ``config/config.yaml`` says later, and its
-``run`` sends the study's outputs to ``results/calibrated_<name>/``.
+The preset (``results/<run>/snow_calibration/<name>/calibrated_<name>.yaml``) is an overlay for the
+study: ``snakemake --cores 2 --configfile <that file>``. It holds the keys of the ``snow`` section the
+calibration ran with that differ from the defaults beneath it (the moving parameters at the best
+evaluation, and whatever the calibration's config set), and its ``run`` sends the study's outputs to
+``results/calibrated_<name>/``. Copied into ``config/snow/`` it is a preset like the others.
 """
 
 from __future__ import annotations
@@ -13,6 +13,8 @@ import copy
 
 import numpy as np
 import yaml
+
+from tiresnow.config import read_config, validate_schema
 
 from .interval import local_fit
 from .parameters import expand, with_values
@@ -41,15 +43,30 @@ def fit_summary(state, target, confidence=0.95) -> dict:
     }
 
 
-def preset_text(rig_cfg, summary, name, calibration, report_path=None) -> str:
+def _differences(snow, beneath) -> dict:
+    out = {}
+    for key, value in snow.items():
+        if isinstance(value, dict) and isinstance(beneath.get(key), dict):
+            sub = _differences(value, beneath[key])
+            if sub:
+                out[key] = sub
+        elif beneath.get(key) != value:
+            out[key] = value
+    return out
+
+
+def preset_text(rig_cfg, summary, name, calibration, report_path=None, beneath=None) -> str:
+    """The preset's YAML: a header with the fit, ``run``, and the calibrated ``snow`` keys that differ
+    from ``beneath`` (the snow section without the preset; default: the study's defaults)."""
     values = expand(summary["parameters"], summary["best"]["values"])
     snow = with_values({"snow": copy.deepcopy(rig_cfg["snow"])}, values)["snow"]
+    beneath = validate_schema(read_config())["snow"] if beneath is None else beneath
     t = summary["target"]
     report = report_path or f"results/<run>/snow_calibration/{calibration['name']}/fit_report.md"
     lines = [
         f"# Calibrated snow {name!r}: written by `snakemake --cores 2 calibrate_snow` (calibration.name:",
         f"# {calibration['name']}); fit report: {report}.",
-        f"#   snakemake --cores 2 --configfile config/snow/{name}.yaml   # the study on this snow -> results/{name}/",
+        f"#   snakemake --cores 2 --configfile <this file>   # the study on this snow -> results/{name}/",
         f"# Target: {t['source']} ({len(t['sinkage_m'])} plate points, radii {sorted(set(t['radius_m']))} m, "
         f"{t['depth_m']:g} m deep, bulk density {t['bulk_density_kg_m3']:g} kg/m^3).",
         f"# Best of {summary['evaluations_used']} evaluations: misfit {summary['misfit']:.4f} (rms log error), "
@@ -62,15 +79,16 @@ def preset_text(rig_cfg, summary, name, calibration, report_path=None) -> str:
         ci = f", {100 * fit['confidence']:.0f} % interval {iv[0]:.4g}-{iv[1]:.4g}" if iv else ""
         tied = f"; {', '.join(p['tied'])} tied to it" if p.get("tied") else ""
         lines.append(f"#   {p['key']} = {v:.4g} (searched {p['low']:g}-{p['high']:g}{ci}{tied})")
-    lines.append("# The whole snow section as calibrated (grain size included: the fit holds at this resolution).")
-    body = yaml.safe_dump({"run": name, "snow": snow}, sort_keys=False, default_flow_style=False)
+    lines.append(f"# The snow keys that differ from the defaults; the rest is the defaults' (grains of "
+                 f"{snow['particle_radius_m']:g} m: a fit holds at its resolution).")
+    body = yaml.safe_dump({"run": name, "snow": _differences(snow, beneath)}, sort_keys=False, default_flow_style=False)
     return "\n".join(lines) + "\n" + body
 
 
 def report_text(summary) -> str:
     t, b, fit = summary["target"], summary["best"], summary["local_fit"]
     out = [
-        f"# Snow calibration: fit report", "",
+        "# Snow calibration: fit report", "",
         f"Target ({t['source']}): {len(t['sinkage_m'])} plate points, bed {t['depth_m']:g} m deep, bulk density "
         f"{t['bulk_density_kg_m3']:g} kg/m^3" + (f"; Bekker k_c = {t['bekker']['k_c']:.4g} N/m^(n+1), k_phi = "
                                                   f"{t['bekker']['k_phi']:.4g} N/m^(n+2), n = {t['bekker']['n']:.3g}"

@@ -28,10 +28,11 @@ import warnings
 
 import numpy as np
 
+from .interval import local_fit, succeeded
 from .parameters import Parameter
 
 __all__ = ["new_state", "round_sizes", "ask", "tell", "misfit", "residuals", "best", "progress_line", "told_misfits",
-           "succeeded", "SINKAGE_FLOOR_M", "FAILED_MISFIT"]
+           "SINKAGE_FLOOR_M", "FAILED_MISFIT"]
 
 SINKAGE_FLOOR_M = 1e-6  # a DEM plate that did not sink at all counts as 1 um (its log error stays finite)
 FAILED_MISFIT = 1.0  # least misfit told for a failed evaluation: a log error of 1, a factor e on every point
@@ -64,11 +65,6 @@ def round_sizes(evaluations: int, batch: int, polish: bool = True) -> list[int]:
     n = evaluations - (1 if polish else 0)
     sizes = [batch] * (n // batch) + ([n % batch] if n % batch else [])
     return sizes + ([1] if polish else [])
-
-
-def succeeded(evaluations) -> list[dict]:
-    """The evaluations that measured a response (not ``failed``)."""
-    return [e for e in evaluations if not e.get("failed")]
 
 
 def told_misfits(evaluations) -> list[float]:
@@ -152,8 +148,6 @@ def ask(state, n: int | None = None, polish_step: bool | None = None) -> list[di
 
 
 def _polish_point(state):
-    from .interval import local_fit
-
     try:
         fit = local_fit(state)
     except ValueError:

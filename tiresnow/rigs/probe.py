@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from tiresnow.dem.observers import TimeSeriesProbe, progress_observer
+from tiresnow.summaries import record
 
 from . import io
 from .meshes import rounded_cylinder_mesh
@@ -106,7 +107,11 @@ def finish_run(out_dir, probe, columns, summary, title="", *, cfg=None, kind=Non
     """Write a run's outputs atomically: time series, then the recording under its final name,
     the last-frame picture, then ``summary.json`` last (its presence marks a complete run).
     With ``cfg`` and ``kind`` ('tire_run', ...) the summary gains its ``provenance`` record
-    (:func:`tiresnow.artifacts.provenance`, with the time series' SHA-256), also in ``summary``."""
+    (:func:`tiresnow.artifacts.provenance`, with the time series' SHA-256), also in ``summary``,
+    and is written as that kind's record (:func:`tiresnow.summaries.record`: every key listed and
+    typed there, in its order), checked before any file is written."""
+    if kind is not None:  # a summary that is not its record is the rig's bug: refuse it before writing
+        record(kind, {**summary, "provenance": {}})
     io.write_csv(out_dir / "timeseries.csv", columns)
     if probe.recorder is not None:
         probe.recorder.close()
@@ -121,4 +126,4 @@ def finish_run(out_dir, probe, columns, summary, title="", *, cfg=None, kind=Non
         summary["provenance"] = artifacts.provenance(
             kind, cfg, timeseries_sha256=artifacts.file_sha256(out_dir / "timeseries.csv"), **sizes)
     io.remove_stale_temporaries(out_dir)  # a killed earlier attempt's (ours are renamed); never a live writer's
-    io.write_json(out_dir / "summary.json", summary)
+    io.write_json(out_dir / "summary.json", record(kind, summary) if kind is not None else summary)

@@ -191,7 +191,7 @@ def tire_symmetric(cfg, symmetric=None):
 
 def plate_bed_size(cfg, symmetric=None):
     """Footprint of the simulated plate bed: the paper's, or one quarter of it with two mirror
-    walls through the plate's axis (``plate_test.symmetry: quarter``; README "Domain")."""
+    walls through the plate's axis (``plate_test.symmetry: quarter``; docs/domain.md)."""
     symmetric = plate_symmetric(cfg, symmetric)
     p = cfg["plate_test"]
     f = 0.5 if symmetric else 1.0
@@ -200,7 +200,7 @@ def plate_bed_size(cfg, symmetric=None):
 
 def tire_bed_size(cfg, symmetric=None):
     """Footprint of the simulated tire bed: the configured one, or half its width with a mirror
-    wall in the tire's mid-plane (``tire_test.symmetry: half``; README "Domain")."""
+    wall in the tire's mid-plane (``tire_test.symmetry: half``; docs/domain.md)."""
     symmetric = tire_symmetric(cfg, symmetric)
     t = cfg["tire_test"]
     return t["bed_length_m"], (0.5 if symmetric else 1.0) * t["bed_width_m"]

@@ -1,24 +1,32 @@
 # Configuration check, wildcards, paths and helpers shared by every stage.
 #
-# The config is validated before any job: first by tiresnow.config (one line naming the key path
-# and the allowed range, plus cross-key checks and the rigs' fidelity floors), then by Snakemake's
-# validate() on the same schema (which also fills the schema defaults into `config`).
+# The config is read and checked before any job by tiresnow.checks.load_config, from the files
+# Snakemake was given (the Snakefile's config/config.yaml, then each --configfile in order, each with
+# the presets it `extends:`) and the --config values last: one line naming the key path and the
+# allowed range, plus the cross-key checks and the rigs' fidelity floors. Snakemake's own merge of
+# the same files cannot follow `extends:`, so `config` is replaced by the checked result. That is
+# the one validation (tests/workflow/test_config.py checks Snakemake's validate() agrees with it).
 
 import sys
+from collections.abc import Mapping
 
-from snakemake.utils import validate
+from tiresnow.checks import check_fidelity, load_config
+from tiresnow.config import ConfigError, config_hash
 
-from tiresnow.config import ConfigError, check_fidelity, config_hash, validate_config
 
+def _plain(value):
+    return {k: _plain(v) for k, v in value.items()} if isinstance(value, Mapping) else value
+
+
+_cli_files = list(workflow.config_settings.configfiles)
+_config_files = [f for f in workflow.configfiles if f not in _cli_files] + _cli_files
 try:
-    _checked = validate_config(config)
+    _checked = load_config(*_config_files, overrides=_plain(workflow.config_settings.config))
     check_fidelity(_checked)
 except ConfigError as _err:
     sys.exit(f"ConfigError: {_err}")
+config.clear()
 config.update(_checked)
-
-
-validate(config, "../../config/schema.yaml")
 
 
 RDIR = f"results/{config['run']}"

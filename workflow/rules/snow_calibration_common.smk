@@ -8,7 +8,7 @@ CAL_DIR = f"{RDIR}/snow_calibration/{CAL['name']}"
 CAL_LOGS = f"{LOGS}/snow_calibration/{CAL['name']}"
 CAL_SIZES = round_sizes(CAL["search"]["evaluations"], CAL["search"]["batch"], CAL["search"]["polish"])
 CAL_ROUNDS = len(CAL_SIZES)
-CAL_PRESET = f"config/snow/calibrated_{CAL['name']}.yaml"
+CAL_PRESET = f"{CAL_DIR}/calibrated_{CAL['name']}.yaml"
 CAL_RIG = calibration_rig_config(config)
 CAL_SHARED_BED = shares_bed(config)
 
