@@ -14,7 +14,9 @@ import numpy as np
 import pytest
 
 from tiresnow.rigs.meshes import rounded_cylinder_mesh, rounded_cylinder_volume, signed_volume
-from tiresnow.rigs.recording import RunRecorder, find_rrd, summarize_rrd, view, viewer_command
+from tiresnow.rigs.recording import RunRecorder
+from tiresnow.rigs.rrd import find_rrd, summarize_rrd
+from tiresnow.rigs.viewer import view, viewer_command
 
 # ---------------------------------------------------------------------- meshes
 

@@ -18,7 +18,8 @@ import numpy as np
 import pytest
 
 from tiresnow import cli
-from tiresnow.rigs.recording import RunRecorder, web_viewer_url
+from tiresnow.rigs.recording import RunRecorder
+from tiresnow.rigs.viewer import web_viewer_url
 
 
 def _recording(run_dir: Path, *, lift_m=0.0, n=400, frames=3) -> Path:

@@ -5,7 +5,8 @@
   checkpoint or dropping it itself), :mod:`~tiresnow.rigs.tire`
 - :func:`make_plate_bed`, :func:`make_tire_bed`  the configured snow beds, :mod:`~tiresnow.rigs.snow`
 - the bed's base on its floor (``snow.base``: frictional, rough, frozen), :mod:`~tiresnow.rigs.base`
-- :class:`RunRecorder`    rerun recording of a run, :mod:`~tiresnow.rigs.recording`
+- :class:`RunRecorder`    rerun recording of a run (writer), :mod:`~tiresnow.rigs.recording`; read back by
+  :mod:`~tiresnow.rigs.rrd`, opened by :mod:`~tiresnow.rigs.viewer`, coloured by :mod:`~tiresnow.rigs.colors`
 - :func:`warmup`          compile every DEM kernel once (numba on-disk cache)
 
 Each run writes ``timeseries.csv``, ``summary.json`` and ``recording.rrd`` into its directory;
@@ -13,9 +14,11 @@ each file appears under its final name only once complete.
 """
 
 from .plate import run_plate_test
-from .recording import RunRecorder, summarize_rrd, view
+from .recording import RunRecorder
+from .rrd import summarize_rrd
 from .snow import check_fidelity, make_plate_bed, make_tire_bed
 from .tire import drop_tire, run_tire_test
+from .viewer import view
 
 __all__ = ["run_plate_test", "run_tire_test", "drop_tire", "make_plate_bed", "make_tire_bed", "check_fidelity",
            "RunRecorder", "summarize_rrd", "view", "warmup"]

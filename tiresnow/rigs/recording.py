@@ -1,4 +1,7 @@
-"""Rerun recording of one DEM rig run: particles, bodies, time series, layout.
+"""The writer of a DEM rig run's rerun recording: particles, bodies, time series, layout.
+
+Reading a recording back is :mod:`tiresnow.rigs.rrd`'s; opening it in a viewer
+:mod:`tiresnow.rigs.viewer`'s; the colours :mod:`tiresnow.rigs.colors`'.
 
 Each run of a virtual test rig (plate sinkage, tire) writes one ``.rrd`` file
 with rerun-sdk 0.41, for offline inspection in the rerun viewer.  The rig calls
@@ -40,12 +43,8 @@ about 100 frames (run duration / 100), or lower ``max_particles``.
 
 Colours
 -------
-``color_by="displacement_z"``: ``z - z_ref`` (m), map ``coolwarm``
-(blue = down, red = up), default range ``[-0.05, +0.05]`` m.
-``color_by="speed"``: ``|v|`` (m/s), map ``viridis``, default range
-``[0, 0.5]`` m/s.  Values outside the range are clipped to the end colours.
-The range is fixed for the whole run (``color_range`` overrides it), so a
-colour means the same value in every frame.
+From a fixed colour map over a fixed range per ``color_by`` (:mod:`tiresnow.rigs.colors`;
+``color_range`` overrides the range), so a colour means the same value in every frame.
 
 Memory
 ------
@@ -56,38 +55,19 @@ in memory.
 
 from __future__ import annotations
 
-import getpass
 import math
-import os
 import re
-import signal
-import socket
-import subprocess
-import sys
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Literal
-from urllib.parse import quote
 
 import numpy as np
-import pyarrow.compute as pc
 import rerun as rr
 import rerun.blueprint as rrb
-from rerun.chunk import RrdReader
 
+from tiresnow.rigs.colors import COLORMAPS, DEFAULT_COLOR_RANGES, DESCRIPTIONS, UNITS, ColorBy, colormap_lut
 from tiresnow.rigs.meshes import vertex_normals
 
-__all__ = [
-    "DEFAULT_COLOR_RANGES",
-    "RunRecorder",
-    "ViewerError",
-    "find_rrd",
-    "has_display",
-    "summarize_rrd",
-    "view",
-    "viewer_command",
-    "web_viewer_url",
-]
+__all__ = ["RunRecorder", "TIMELINE"]
 
 TIMELINE = "sim_time"
 """Name of the (duration) timeline carrying simulated time, s."""
@@ -96,22 +76,6 @@ PARTICLES_ENTITY = "particles"
 BODIES_ENTITY = "bodies"
 PLOTS_ENTITY = "plots"
 LEGEND_ENTITY = "legend"
-
-ColorBy = Literal["displacement_z", "speed"]
-
-DEFAULT_COLOR_RANGES: dict[str, tuple[float, float]] = {
-    "displacement_z": (-0.05, 0.05),  # m
-    "speed": (0.0, 0.5),  # m/s
-}
-"""Default colour-map range per ``color_by`` quantity (SI units)."""
-
-_COLORMAPS = {"displacement_z": "coolwarm", "speed": "viridis"}
-_UNITS = {"displacement_z": "m", "speed": "m/s"}
-_DESCRIPTION = {
-    "displacement_z": "vertical displacement z - z_ref",
-    "speed": "speed |v|",
-}
-_LUT_SIZE = 256
 
 # Entity-path components rerun accepts without escaping; anything else would be
 # silently rewritten, so keys are checked instead.
@@ -125,13 +89,6 @@ def _check_name(name: str, what: str) -> str:
             "(and '/' between components)"
         )
     return name
-
-
-def _colormap_lut(name: str) -> np.ndarray:
-    """``(256, 4)`` uint8 RGBA lookup table of a matplotlib colour map."""
-    from matplotlib import colormaps
-
-    return np.asarray(colormaps[name](np.linspace(0.0, 1.0, _LUT_SIZE), bytes=True), dtype=np.uint8)
 
 
 class RunRecorder:
@@ -193,8 +150,8 @@ class RunRecorder:
         seed: int = 0,
         reference_positions: np.ndarray | None = None,
     ) -> None:
-        if color_by not in _COLORMAPS:
-            raise ValueError(f"color_by must be one of {sorted(_COLORMAPS)}, got {color_by!r}")
+        if color_by not in COLORMAPS:
+            raise ValueError(f"color_by must be one of {sorted(COLORMAPS)}, got {color_by!r}")
         if int(max_particles) < 1:
             raise ValueError(f"max_particles must be >= 1, got {max_particles}")
         if not (float(frame_interval_s) > 0.0 and math.isfinite(frame_interval_s)):
@@ -211,7 +168,7 @@ class RunRecorder:
         self.seed = int(seed)
         self._reference = None if reference_positions is None else self._as_positions(reference_positions)
 
-        self._lut = _colormap_lut(_COLORMAPS[color_by])
+        self._lut = colormap_lut(COLORMAPS[color_by])
         self._indices: np.ndarray | None = None  # sorted subset indices into the full particle arrays
         self._n_particles: int | None = None
         self._ref_subset: np.ndarray | None = None
@@ -243,11 +200,11 @@ class RunRecorder:
 
     def _legend(self) -> str:
         lo, hi = self.color_range
-        unit = _UNITS[self.color_by]
+        unit = UNITS[self.color_by]
         return (
             "# Particle colours\n\n"
-            f"- quantity: {_DESCRIPTION[self.color_by]} ({unit})\n"
-            f"- colour map: `{_COLORMAPS[self.color_by]}`, low → high\n"
+            f"- quantity: {DESCRIPTIONS[self.color_by]} ({unit})\n"
+            f"- colour map: `{COLORMAPS[self.color_by]}`, low → high\n"
             f"- range: [{lo:g}, {hi:g}] {unit}; values outside are clipped\n"
             f"- particles shown: at most {self.max_particles} (fixed random subset, seed {self.seed})\n"
             f"- frame interval: {self.frame_interval_s:g} s of simulated time\n"
@@ -268,7 +225,7 @@ class RunRecorder:
         lo, hi = self.color_range
         x = np.clip((values - lo) / (hi - lo), 0.0, 1.0)
         x = np.nan_to_num(x, nan=0.0)
-        return self._lut[np.rint(x * (_LUT_SIZE - 1)).astype(np.intp)]
+        return self._lut[np.rint(x * (len(self._lut) - 1)).astype(np.intp)]
 
     # ------------------------------------------------------------------ public
 
@@ -496,197 +453,3 @@ class RunRecorder:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
-
-
-# ---------------------------------------------------------------------- reading
-
-
-def summarize_rrd(path: str | Path) -> dict:
-    """Read an ``.rrd`` back and summarise it.
-
-    Returns
-    -------
-    dict
-        ``application_id`` (str); ``entities`` (sorted list of entity paths as
-        rerun spells them, e.g. ``"/particles"``, rerun-internal ``/__...``
-        entities left out); ``frames`` ({entity: number of distinct
-        ``sim_time`` values}, 0 for static-only entities); ``max_points``
-        ({entity: largest number of ``Points3D`` positions in one row}, only
-        for entities with points); ``has_blueprint`` (bool); ``size_bytes``.
-    """
-    path = Path(path)
-    reader = RrdReader(path)
-    recordings = reader.recordings()
-    if not recordings:
-        raise ValueError(f"{path} holds no recording")
-    times: dict[str, set[int]] = {}
-    max_points: dict[str, int] = {}
-    for chunk in reader.stream(store=recordings[0]):
-        entity = chunk.entity_path
-        if entity.startswith("/__"):
-            continue
-        seen = times.setdefault(entity, set())
-        if chunk.is_static or TIMELINE not in chunk.timeline_names:
-            continue
-        batch = chunk.to_record_batch()
-        seen.update(batch.column(TIMELINE).cast("int64").to_pylist())
-        if "Points3D:positions" in batch.schema.names:
-            lengths = pc.list_value_length(batch.column("Points3D:positions"))
-            m = pc.max(lengths).as_py() or 0
-            max_points[entity] = max(max_points.get(entity, 0), m)
-    return {
-        "application_id": recordings[0].application_id,
-        "entities": sorted(times),
-        "frames": {e: len(s) for e, s in sorted(times.items())},
-        "max_points": max_points,
-        "has_blueprint": bool(reader.blueprints()),
-        "size_bytes": path.stat().st_size,
-    }
-
-
-# ---------------------------------------------------------------------- viewing
-
-
-def find_rrd(path_or_run_dir: str | Path) -> Path:
-    """The ``.rrd`` file itself, or the single ``.rrd`` in a run directory.
-
-    Looks directly in the directory first, then in its subdirectories; raises
-    ``FileNotFoundError`` if there is none and ``ValueError`` if the first level
-    that has any holds several.
-    """
-    p = Path(path_or_run_dir)
-    if p.is_file():
-        return p
-    if not p.is_dir():
-        raise FileNotFoundError(f"{p} is neither an .rrd file nor a run directory")
-    for found in (sorted(p.glob("*.rrd")), sorted(p.rglob("*.rrd"))):
-        if len(found) == 1:
-            return found[0]
-        if len(found) > 1:
-            listing = ", ".join(str(f) for f in found)
-            raise ValueError(f"several .rrd files under {p}: {listing}; pass one explicitly")
-    raise FileNotFoundError(f"no .rrd file under {p}")
-
-
-LOCALHOST = "127.0.0.1"
-"""The only address the viewers listen on."""
-
-DEFAULT_WEB_PORT = 9090
-"""Port of the web viewer's HTTP server (``tiresnow view --web``)."""
-
-DEFAULT_GRPC_PORT = 9876
-"""Port of the viewer's gRPC server, which serves the recording to the web page."""
-
-
-class ViewerError(ValueError):
-    """The viewer cannot start (no display, a port in use); the message is one line."""
-
-
-def has_display() -> bool:
-    """Whether a native viewer window can open: always off Linux, else DISPLAY or WAYLAND_DISPLAY set."""
-    if not sys.platform.startswith("linux"):
-        return True
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
-
-
-def _check_port(port: int, what: str) -> int:
-    if not isinstance(port, int) or not 1 <= port <= 65535:
-        raise ViewerError(f"{what} must be an integer in [1, 65535], got {port!r}")
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        try:
-            s.bind((LOCALHOST, port))
-        except OSError:
-            raise ViewerError(f"{what} {port} on {LOCALHOST} is in use; pick another") from None
-    return port
-
-
-def web_viewer_url(web_port: int = DEFAULT_WEB_PORT, grpc_port: int = DEFAULT_GRPC_PORT) -> str:
-    """Address of the web viewer, with the recording's gRPC source in its query."""
-    source = quote(f"rerun+http://{LOCALHOST}:{grpc_port}/proxy", safe="")
-    return f"http://{LOCALHOST}:{web_port}/?url={source}"
-
-
-def ssh_forward_line(web_port: int = DEFAULT_WEB_PORT, grpc_port: int = DEFAULT_GRPC_PORT) -> str:
-    """The ssh command that forwards both viewer ports from this machine to a workstation."""
-    return (f"ssh -N -L {web_port}:{LOCALHOST}:{web_port} -L {grpc_port}:{LOCALHOST}:{grpc_port} "
-            f"{getpass.getuser()}@{socket.gethostname()}")
-
-
-def viewer_command(
-    path_or_run_dir: str | Path,
-    *,
-    web: bool = False,
-    web_port: int = DEFAULT_WEB_PORT,
-    grpc_port: int = DEFAULT_GRPC_PORT,
-) -> list[str]:
-    """Command line that opens a recording in the rerun viewer, listening on 127.0.0.1 only.
-
-    The native viewer also starts a gRPC server, which listens on all interfaces (``0.0.0.0``)
-    unless given ``--bind``. With ``web=True`` rerun serves its web viewer over HTTP on
-    ``web_port`` and the recording over gRPC on ``grpc_port``, both bound to 127.0.0.1.
-    """
-    rrd = find_rrd(path_or_run_dir)
-    cmd = [sys.executable, "-m", "rerun", "--bind", LOCALHOST]
-    if web:
-        # --web-viewer (not --serve-web, which leaves a recording file unserved); it also tries to
-        # open a browser, which on a headless machine simply does not happen
-        cmd += ["--web-viewer", "--web-viewer-port", str(web_port), "--port", str(grpc_port)]
-    return cmd + [str(rrd)]
-
-
-def view(
-    path_or_run_dir: str | Path,
-    *,
-    web: bool = False,
-    web_port: int = DEFAULT_WEB_PORT,
-    grpc_port: int = DEFAULT_GRPC_PORT,
-    dry_run: bool = False,
-) -> int:
-    """Open a run's recording in the rerun viewer (bound to 127.0.0.1).
-
-    Native (``web=False``): needs a display, else :class:`ViewerError` (one line, suggesting
-    ``--web``). Web (``web=True``): checks both ports are free on 127.0.0.1, prints the address
-    and the ssh port-forward line, and serves until interrupted. Blocks until the viewer exits
-    and returns its exit code. With ``dry_run=True`` the command is printed and not run, and 0
-    is returned (use :func:`viewer_command` to get the command itself).
-    """
-    cmd = viewer_command(path_or_run_dir, web=web, web_port=web_port, grpc_port=grpc_port)
-    if dry_run:
-        print(" ".join(cmd))
-        return 0
-    if not web:
-        if not has_display():
-            raise ViewerError("no display (neither DISPLAY nor WAYLAND_DISPLAY is set): "
-                              "use `tiresnow view DIR --web` and open it in a browser")
-        return subprocess.call(cmd)
-    _check_port(web_port, "--port")
-    _check_port(grpc_port, "--grpc-port")
-    if web_port == grpc_port:
-        raise ViewerError(f"--port and --grpc-port must differ, both are {web_port}")
-    print(f"serving {cmd[-1]} on {LOCALHOST} only (Ctrl-C stops it); open\n"
-          f"  {web_viewer_url(web_port, grpc_port)}\n"
-          f"from another machine, forward both ports first, then open the same address there:\n"
-          f"  {ssh_forward_line(web_port, grpc_port)}", flush=True)
-    # its own process group: `python -m rerun` runs the viewer binary as a child, and both go
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, start_new_session=True)
-
-    def stop(signum, frame):
-        raise KeyboardInterrupt
-
-    previous = signal.signal(signal.SIGTERM, stop)  # a SIGTERM stops the server too, no orphan
-    try:
-        return proc.wait()
-    except KeyboardInterrupt:
-        return 0
-    finally:
-        signal.signal(signal.SIGTERM, previous)
-        for sig in (signal.SIGTERM, signal.SIGKILL):
-            try:
-                os.killpg(proc.pid, sig)
-            except ProcessLookupError:
-                break
-            try:
-                proc.wait(10)
-                break
-            except subprocess.TimeoutExpired:
-                continue

@@ -1,6 +1,6 @@
 """A picture of a run without a viewer: the last frame as a small PNG.
 
-Two panels, coloured like the run's recording (:mod:`tiresnow.rigs.recording`: the same colour
+Two panels, coloured like the run's recording (:mod:`tiresnow.rigs.colors`: the same colour
 map and fixed range, by default the vertical displacement ``z - z_ref`` from the bed at the
 start of the run, ``coolwarm``, ±0.05 m, clipped):
 
@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from .io import _tmp
-from .recording import _COLORMAPS, _DESCRIPTION, _UNITS, DEFAULT_COLOR_RANGES
+from .colors import COLORMAPS, DEFAULT_COLOR_RANGES, DESCRIPTIONS, UNITS
 
 __all__ = ["body_outline", "section_mask", "snapshot_figure", "top_layer", "write_snapshot"]
 
@@ -72,7 +72,7 @@ def _values(color_by, positions, reference_positions, velocities):
         if velocities is None:
             raise ValueError("color_by='speed' needs velocities")
         return np.linalg.norm(velocities, axis=1)
-    raise ValueError(f"color_by must be one of {sorted(_COLORMAPS)}, got {color_by!r}")
+    raise ValueError(f"color_by must be one of {sorted(COLORMAPS)}, got {color_by!r}")
 
 
 def snapshot_figure(
@@ -102,7 +102,7 @@ def snapshot_figure(
         the rig's body, drawn as an outline; its y is the section's mid-plane.
     color_by, color_range :
         As :class:`~tiresnow.rigs.recording.RunRecorder` (default range
-        :data:`~tiresnow.rigs.recording.DEFAULT_COLOR_RANGES`).
+        :data:`~tiresnow.rigs.colors.DEFAULT_COLOR_RANGES`).
     slab_m : float or None
         Thickness of the side section, m; default four mean grain radii.
     """
@@ -117,7 +117,7 @@ def snapshot_figure(
     values = _values(color_by, pos, reference_positions, velocities)
     lo, hi = DEFAULT_COLOR_RANGES[color_by] if color_range is None else color_range
     norm = Normalize(lo, hi, clip=True)
-    cmap = colormaps[_COLORMAPS[color_by]]
+    cmap = colormaps[COLORMAPS[color_by]]
     r_mean = float(rad.mean())
     slab = 4.0 * r_mean if slab_m is None else float(slab_m)
     y_mid = float(body["position"][1]) if body is not None else float(np.median(pos[:, 1]))
@@ -168,7 +168,7 @@ def snapshot_figure(
     top.set_xlabel("x [m]")
     top.set_ylabel("y [m]")
     cb = fig.colorbar(coll, ax=[side, top], shrink=0.8, extend="both")
-    cb.set_label(f"{_DESCRIPTION[color_by]} [{_UNITS[color_by]}]")
+    cb.set_label(f"{DESCRIPTIONS[color_by]} [{UNITS[color_by]}]")
     if title:
         fig.suptitle(title, fontsize=10)
     return fig
