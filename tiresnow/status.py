@@ -351,7 +351,7 @@ def format_status(st: Status, run: str) -> str:
              "finished": "the newest Snakemake run of this study finished",
              "failed": "the newest Snakemake run of this study stopped on an error (its log: .snakemake/log/)",
              "stopped": "the newest Snakemake run of this study is no longer writing: killed? "
-                        "Resume with the same command (README: After a crash)",
+                        "Resume with the same command (docs/operations.md: After a crash)",
              "open": "the newest Snakemake run of this study has no job running",
              "none": "no Snakemake log of this study under .snakemake/log"}[st.invocation]
     lines.append(state)

@@ -1,5 +1,8 @@
 """The tire rig: a rigid tire dropped on a snow bed under a dead load, then driven at a slip.
 
+Every key of the run's summary, with its unit and meaning, is the ``tire_run`` record of
+:mod:`tiresnow.summaries`; this docstring says how the rig measures them.
+
 Set-up (paper §2.3.2, docs/paper.md §2-3): a rigid wheel with the tire's unloaded radius R and
 width B (ISO size code) and rounded shoulders, spinning about y, is placed just above the
 undisturbed surface near the bed's start. Phase 1 (``drop_time_s``): the dead load Fz is ramped on
@@ -8,64 +11,34 @@ over a fifth of the drop, vertical DOF free, no motion otherwise. Phase 2: groun
 free (a vertical damper ``damping_N_s_m``, force -c v_z, keeps the tire from rattling); the run
 ends after ``travel_m``. The simulated bed is the configured one, the tire on its centre line;
 with ``tire_test.symmetry: half`` it is half the width behind a frictionless mirror wall in the
-tire's mid-plane (y = 0), so the half tire carries Fz/2 and every force is reported for the whole tire (x2); the mirror biases
-the sinkage (measured +9.6 % against the full width, ``benchmarks/domain_check.py``), so the
-default is the full width with the tire on the bed's centre line.
+tire's mid-plane (y = 0), so the half tire carries Fz/2 and every force is reported for the whole
+tire (x2); the mirror biases the sinkage (measured +9.6 % against the full width,
+``benchmarks/domain_check.py``), so the default is the full width.
 
-Sign conventions (forces on the tire): longitudinal force Fx = total contact force along +x;
-motion resistance Rx = -(x-part of the normal contact forces) (compaction, opposes motion);
-traction = x-part of the tangential contact forces (shear, drives); Fx = traction - Rx. Driving
-torque T = -(contact torque about +y) (what the drive supplies). Coefficients, per unit load Fz:
-gross thrust coefficient traction / Fz (``gross_thrust_coefficient``; also ``mu_eq``, the name the
-study has used for the paper's "equivalent friction coefficient"; on a rigid floor at full sliding it
-equals the tire–floor friction coefficient), net traction (drawbar-pull) coefficient Fx / Fz =
-(traction - Rx) / Fz (``net_traction_coefficient``: what a road friction coefficient measures) and
-motion resistance coefficient Rx / Fz (``motion_resistance_coefficient``). Every force and torque
-column is the mean over ten evenly spaced steps since the previous sample (:class:`IntervalForces`),
-not the value at the sample's instant, which falls on one fixed phase of the pressure-sintering cycle;
-``vertical_force_balance_N`` is the window's mean vertical force from the tire's momentum balance
-(:func:`window_vertical_force`), an independent check of ``vertical_force_N``. ``support_force_N`` is the
-load the bed passes to its walls (sum of the wall reactions minus the bed's weight): in steady state
-it equals the vertical force through Newton's third law, an independent check of it.
-Sinkage h0 = undisturbed surface - lowest point of the tire. λ = h1 / h0 is read at the end of
-the run at fixed bed stations the tire drove over in steady state
-(:func:`~tiresnow.rigs.measure.station_window`: from where the contact's front was when steady
-driving began to behind where the tire stands at the end; never the drop dent), h1 = median rut
-surface there - (surface - mean steady h0); ``rebound_ratio`` is that value, not clipped, NaN with
-``rut_columns`` < 6 when the window is too short (it needs x_end - x(t_s) > 2 l_f + 4 grain radii
-of steady driving: 0.26 m at 20 mm sinkage). The time series' ``h1_m`` / ``rebound_ratio``
-columns are the trailing window (:func:`~tiresnow.rigs.measure.rut_height`, clipped to [0, h0]),
-for the viewer only; ``rebound_ratio_trailing`` is its steady-window mean.
+Forces on the tire: Fx = total contact force along +x; motion resistance Rx = -(x-part of the
+normal contact forces); traction = x-part of the tangential contact forces; Fx = traction - Rx;
+driving torque T = -(contact torque about +y). Every force and torque column is the mean over ten
+evenly spaced steps since the previous sample (:class:`IntervalForces`), not the value at the
+sample's instant, which falls on one fixed phase of the pressure-sintering cycle. Two independent
+checks of the vertical force: the tire's momentum balance (:func:`window_vertical_force`) and the
+load the bed passes to its walls and fixed spheres (Newton's third law).
 
 Steady state is detected, not assumed (:func:`~tiresnow.rigs.measure.detect_steady`): the
 earliest start in the driving phase after which sinkage drifts (least-squares slope x window) by
 less than max(``steady_drift_fraction`` of its mean, ``steady_drift_grain_fraction`` of a grain
-radius) (:func:`~tiresnow.rigs.measure.steady_drift_tolerance`; 3 % / 0.1 r: 0.7 mm at 7 mm grains,
-below the paper's 2-3 mm slip effect) and the vertical force averages Fz within 3 %, over a window of
-at least ``steady_window_s``. The summary holds means and standard deviations over that window and
-its drift ``sinkage_drift_m`` (and the bound ``sinkage_drift_tolerance_m``); ``steady: false`` flags a
-run where none was found (its statistics then cover the last ``steady_window_s`` and must not be
-read as a steady result).
+radius) (:func:`~tiresnow.rigs.measure.steady_drift_tolerance`) and the vertical force averages Fz
+within 3 %, over a window of at least ``steady_window_s``; the summary's means and standard
+deviations are over that window.
 
-Densification (:func:`~tiresnow.rigs.measure.track_density`): ``track_density_before_kg_m3`` and
-``track_density_after_kg_m3`` are the bulk density of the snow under the flat tread at the λ
-stations, floor to snow surface (the median column top), on the bed as packed and at the end of the
-run; ``track_column_mass_retained`` is the ratio of the two columns' masses (below 1: the tire
-pushed snow out of its track rather than compacting it). Whole grains are counted by their
-centres, which scatters on a short window: ±12 % over 0.04 m of half track, ±3 % over 0.2 m
-(measured on a 7 mm-grain bed), so compare densities over windows of 0.1 m or more.
-
-The bed's base (``snow.base``, :mod:`~tiresnow.rigs.base`) and whether the bed slid on it: the
-summary's ``bottom_slip_behind_m`` / ``bottom_slip_ahead_m`` are the mean x-displacement over the drive
-(from the end of the drop) of the bottom layer of free grains under and behind the tire / ahead of the
-contact, ``far_speed_ahead_m_s`` / ``far_speed_behind_m_s`` the median grain speed more than 0.25 m
-ahead of / behind the tire at the end (:func:`~tiresnow.rigs.measure.bed_motion`); ``base``,
-``base_fixed_spheres``, ``base_bonds``, ``base_bonds_broken`` describe the base. ``support_force_N``
-counts the load on the base's fixed spheres with the walls'.
-
-Contact-model check: ``overlap_ratio_p90`` / ``overlap_ratio_max`` are delta/R* of the grain
-contacts under the contact patch (|x - x_tire| < R sin theta_f, |y - y_tire| < B/2) at the end of
-the run (:func:`~tiresnow.rigs.measure.overlap_ratios`); Hertz assumes delta << R*.
+λ = h1 / h0 is read at the end of the run at fixed bed stations the tire drove over in steady
+state (:func:`~tiresnow.rigs.measure.station_window`: from where the contact's front was when
+steady driving began to behind where the tire stands at the end; never the drop dent), h1 = median
+rut surface there - (surface - mean steady h0); it needs x_end - x(t_s) > 2 l_f + 4 grain radii of
+steady driving (0.26 m at 20 mm sinkage). The track density (:func:`~tiresnow.rigs.measure.track_density`)
+is read over the same stations, floor to snow surface, by whole grains' centres, which scatters on a
+short window (±12 % over 0.04 m of half track, ±3 % over 0.2 m, measured on a 7 mm-grain bed).
+Whether the bed slid on its base: :func:`~tiresnow.rigs.measure.bed_motion`; the contact-model
+check delta/R* under the contact patch: :func:`~tiresnow.rigs.measure.overlap_ratios`.
 """
 
 from __future__ import annotations
@@ -79,6 +52,7 @@ import numpy as np
 
 import tiresnow.dem as dem
 from tiresnow.config import config_hash
+from tiresnow.summaries import std_name
 from tiresnow.dem import checkpoint
 
 from . import runlock
@@ -177,7 +151,7 @@ class IntervalForces:
     Why not the loads at the sample's instant: the tire's forces swing with the pressure-sintering
     search (a new set of necks every ``snow.pressure_sintering.interval_s``), and with that interval
     equal to the probe's (both 2 ms by default) every sample falls on the same phase of the swing.
-    On the compacting snow at 5 kN (docs/calibration.md section 9, ``benchmarks/tire_force_sampling.py``)
+    On the compacting snow at 5 kN (docs/notes/calibration.md section 9, ``benchmarks/tire_force_sampling.py``)
     the instants read Fz 3.3 %, traction 6.8 % and Rx 5.2 % below the step averages."""
 
     def __init__(self, tire, share):
@@ -445,7 +419,7 @@ def _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symm
                      ("support_force_N", "support_force_N"), ("rebound_ratio_trailing", "rebound_ratio")):
         mean, std = stat(col)
         summary[key] = mean
-        summary[_std_name(key)] = std
+        summary[std_name(key)] = std
     # λ at fixed stations the tire drove over in steady state (read on the final bed)
     h0 = summary["sinkage_m"]
     x_w = float(np.interp(t_w, cols["time_s"], cols["x_m"]))
@@ -532,11 +506,3 @@ def window_vertical_force(cfg, load_N, cols, t_w):
     z, v = -np.asarray(cols["sinkage_m"], float), np.asarray(cols["vertical_velocity_m_s"], float)
     load = float(np.mean(_load_at(cfg, load_N, np.linspace(time[k], time[-1], 101))))
     return float(load + t["damping_N_s_m"] * (z[-1] - z[k]) / span + t["tire_mass_kg"] * (v[-1] - v[k]) / span)
-
-
-def _std_name(key):
-    """'vertical_force_N' -> 'vertical_force_std_N', 'mu_eq' -> 'mu_eq_std'."""
-    head, sep, unit = key.rpartition("_")
-    if unit in ("N", "Nm", "m"):
-        return f"{head}_std_{unit}"
-    return f"{key}_std"
