@@ -219,10 +219,10 @@ def bond_load(k, nx, ny, nz, d, vx, vy, vz, wx, wy, wz, bonds_par, bonds_state, 
     j's surface w.r.t. i's at the bond centre; w = w_j - w_i); updates the bond's state, or marks
     it broken (then the loads are zero). The caller applies -F, -M to i and the moments of the
     forces about both centres (levers +li n for i, -lj n for j)."""
-    d0 = bonds_par[k, 0]
-    rb = bonds_par[k, 1]
-    kn = bonds_par[k, 2]
-    ks = bonds_par[k, 3]
+    d0 = bonds_par[k, PAR_D0]
+    rb = bonds_par[k, PAR_RB]
+    kn = bonds_par[k, PAR_KN]
+    ks = bonds_par[k, PAR_KS]
     area = math.pi * rb * rb
     inertia = 0.25 * math.pi * rb * rb * rb * rb
     polar = 2.0 * inertia
@@ -252,7 +252,7 @@ def bond_load(k, nx, ny, nz, d, vx, vy, vz, wx, wy, wz, bonds_par, bonds_state, 
     sigma = -fn / area + bend
     tau = math.sqrt(sx * sx + sy * sy + sz * sz) / area + abs(mt) * rb / polar
     comp = bonds_par[k, PAR_COMP]
-    if sigma >= bonds_par[k, 4] or tau >= bonds_par[k, 5] or (comp > 0.0 and fn / area + bend >= comp):
+    if sigma >= bonds_par[k, PAR_SIGMA] or tau >= bonds_par[k, PAR_TAU] or (comp > 0.0 and fn / area + bend >= comp):
         bonds_broken[k] = 1
         return 1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     st[0] = sx
@@ -265,10 +265,10 @@ def bond_load(k, nx, ny, nz, d, vx, vy, vz, wx, wy, wz, bonds_par, bonds_state, 
     st[7] = by
     st[8] = bz
     # dashpots (critical-damping ratio zeta on the axial, shear, twist and bending oscillators)
-    cn = bonds_par[k, 7]
-    cs = bonds_par[k, 8]
-    cb = bonds_par[k, 9]
-    ct = bonds_par[k, 10]
+    cn = bonds_par[k, PAR_CN]
+    cs = bonds_par[k, PAR_CS]
+    cb = bonds_par[k, PAR_CB]
+    ct = bonds_par[k, PAR_CT]
     fnt = fn - cn * vn
     return (0, fnt * nx + sx - cs * vtx, fnt * ny + sy - cs * vty, fnt * nz + sz - cs * vtz,
             mt * nx - ct * wn * nx + bx - cb * wbx, mt * ny - ct * wn * ny + by - cb * wby,

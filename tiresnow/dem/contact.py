@@ -1,9 +1,12 @@
 """Contact laws: Hertz–Mindlin (no-slip) with history, rolling resistance, SJKR cohesion.
 
-One function, :func:`contact_law`, evaluates a single contact; the pair, wall and body loops of
-:mod:`tiresnow.dem.forces` all call it (inlined by numba). The law's parts are chosen once from
-configuration as integer codes (``ROLLING_*``) that are loop-invariant arguments, so LLVM hoists
-the branch out of the contact loop; no string is looked at in the hot loop.
+:func:`contact_law` evaluates a single contact; the pair, wall and body loops of
+:mod:`tiresnow.dem.forces` all call it (inlined by numba). It is made of its parts, one function
+each: :func:`normal_force` (Hertz, optionally elastic-plastic with a sintered neck, minus the
+cohesion), :func:`tangential_force` (Mindlin with history, Coulomb cone) and
+:func:`rolling_torque` (none, CDT or EPSD). The rolling model is chosen once from configuration as
+an integer code (``ROLLING_*``), a loop-invariant argument, so LLVM hoists the branch out of the
+contact loop; no string is looked at in the hot loop.
 
 Notation: contact between body ``i`` and body ``j`` (a sphere, a wall or a rigid body); ``n`` is
 the unit normal pointing from ``i`` to ``j``; ``delta > 0`` the overlap [m]; ``R*`` the effective
@@ -126,34 +129,12 @@ def rotate_into_plane(x, y, z, nx, ny, nz):
 
 
 @njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
-def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k_coh, area, p_y, sig_s,
-                vx, vy, vz, wx, wy, wz, dt, hist, rhist, k, rolling_model, i_eff, eta_r):
-    """Force and rolling torque on body i for one contact (see module docstring).
-
-    Args:
-        nx, ny, nz: unit normal from i to j.
-        delta: overlap [m] (> 0).
-        r_eff, m_eff: R* [m], m* [kg].
-        e_eff, g_eff, beta, mu, mu_r, k_coh: pair properties (see ``ContactTable``).
-        area: contact area for cohesion [m^2].
-        p_y: yield pressure [Pa] (0: elastic, no plastic overlap); sig_s: sintered-neck strength
-            [Pa] (acts only on a plastic overlap).
-        vx, vy, vz: relative surface velocity v_j(c) - v_i(c) [m/s].
-        wx, wy, wz: relative angular velocity w_i - w_j [rad/s].
-        dt: time step [s].
-        hist: (K, 4) tangential displacement [m] and plastic overlap delta_p [m]; row ``k`` is
-            updated in place.
-        rhist: (K, 3) rolling torque history [N m] (EPSD only); row ``k`` updated in place.
-        rolling_model: ROLLING_NONE, ROLLING_CDT or ROLLING_EPSD.
-        i_eff: reduced moment of inertia I* [kg m^2] (EPSD dashpot).
-        eta_r: EPSD rolling damping ratio [-].
-
-    Returns:
-        (fn_x, fn_y, fn_z, ft_x, ft_y, ft_z, mr_x, mr_y, mr_z): the normal-force part, the
-        tangential-force part (both on i) and the rolling torque on i.
-    """
-    sq = math.sqrt(r_eff * delta)   # geometric contact radius
-    vn = vx * nx + vy * ny + vz * nz
+def normal_force(delta, sq, vn, r_eff, m_eff, e_eff, beta, k_coh, area, p_y, sig_s, hist, k):
+    """The normal part: ``(fn, fn_rep)``, the signed normal force on the pair (repulsion positive,
+    the cohesion and a sintered neck subtracted) and its repulsive Hertz + dashpot part, whose
+    magnitude bounds the tangential and rolling parts. ``sq`` = sqrt(R* delta); with ``p_y > 0`` the
+    pair yields and ``hist[k, 3]`` (its plastic overlap) is updated; ``p_y = 0``: the pair is
+    elastic (a material property of the pair, not a model switch)."""
     if p_y > 0.0:
         dp = hist[k, 3]
         de = delta - dp if delta > dp else 0.0
@@ -170,9 +151,14 @@ def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k
     else:
         fn_rep = 4.0 / 3.0 * e_eff * sq * delta + 2.0 * _SQRT_5_6 * beta * math.sqrt(2.0 * e_eff * sq * m_eff) * vn
         fn = fn_rep - k_coh * area
-    afn = abs(fn_rep)
+    return fn, fn_rep
 
-    # tangential spring: rotate the stored displacement into the current tangent plane
+
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
+def tangential_force(nx, ny, nz, vx, vy, vz, vn, sq, m_eff, g_eff, beta, mu, afn, dt, hist, k):
+    """The tangential part on i: the Mindlin spring on the stored displacement ``hist[k, :3]``
+    (rotated into the current tangent plane, incremented, written back), its dashpot, and the
+    Coulomb cone ``mu |F_n,rep|`` (``afn``), on which the displacement is scaled and the dashpot off."""
     vtx = vx - vn * nx
     vty = vy - vn * ny
     vtz = vz - vn * nz
@@ -202,8 +188,13 @@ def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k
     hist[k, 0] = hx
     hist[k, 1] = hy
     hist[k, 2] = hz
+    return ftx, fty, ftz
 
-    # rolling resistance
+
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
+def rolling_torque(nx, ny, nz, wx, wy, wz, sq, r_eff, e_eff, mu_r, afn, dt, rhist, k, rolling_model, i_eff, eta_r):
+    """The rolling resistance torque on i (``rolling_model``: none, CDT, or EPSD with its spring
+    history ``rhist[k]`` and dashpot ratio ``eta_r``), limited to ``mu_r R* |F_n,rep|``."""
     mrx = 0.0
     mry = 0.0
     mrz = 0.0
@@ -241,7 +232,45 @@ def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k
             mrx = mx - cr * wrx
             mry = my - cr * wry
             mrz = mz - cr * wrz
+    return mrx, mry, mrz
 
+
+@njit(inline="always", fastmath=FASTMATH, cache=True, error_model="numpy")
+def contact_law(nx, ny, nz, delta, r_eff, m_eff, e_eff, g_eff, beta, mu, mu_r, k_coh, area, p_y, sig_s,
+                vx, vy, vz, wx, wy, wz, dt, hist, rhist, k, rolling_model, i_eff, eta_r):
+    """Force and rolling torque on body i for one contact (see module docstring): the normal
+    (:func:`normal_force`), tangential (:func:`tangential_force`) and rolling (:func:`rolling_torque`)
+    parts, each bounded by the repulsive normal force.
+
+    Args:
+        nx, ny, nz: unit normal from i to j.
+        delta: overlap [m] (> 0).
+        r_eff, m_eff: R* [m], m* [kg].
+        e_eff, g_eff, beta, mu, mu_r, k_coh: pair properties (see ``ContactTable``).
+        area: contact area for cohesion [m^2].
+        p_y: yield pressure [Pa] (0: elastic, no plastic overlap); sig_s: sintered-neck strength
+            [Pa] (acts only on a plastic overlap).
+        vx, vy, vz: relative surface velocity v_j(c) - v_i(c) [m/s].
+        wx, wy, wz: relative angular velocity w_i - w_j [rad/s].
+        dt: time step [s].
+        hist: (K, 4) tangential displacement [m] and plastic overlap delta_p [m]; row ``k`` is
+            updated in place.
+        rhist: (K, 3) rolling torque history [N m] (EPSD only); row ``k`` updated in place.
+        rolling_model: ROLLING_NONE, ROLLING_CDT or ROLLING_EPSD.
+        i_eff: reduced moment of inertia I* [kg m^2] (EPSD dashpot).
+        eta_r: EPSD rolling damping ratio [-].
+
+    Returns:
+        (fn_x, fn_y, fn_z, ft_x, ft_y, ft_z, mr_x, mr_y, mr_z): the normal-force part, the
+        tangential-force part (both on i) and the rolling torque on i.
+    """
+    sq = math.sqrt(r_eff * delta)   # geometric contact radius
+    vn = vx * nx + vy * ny + vz * nz
+    fn, fn_rep = normal_force(delta, sq, vn, r_eff, m_eff, e_eff, beta, k_coh, area, p_y, sig_s, hist, k)
+    afn = abs(fn_rep)
+    ftx, fty, ftz = tangential_force(nx, ny, nz, vx, vy, vz, vn, sq, m_eff, g_eff, beta, mu, afn, dt, hist, k)
+    mrx, mry, mrz = rolling_torque(nx, ny, nz, wx, wy, wz, sq, r_eff, e_eff, mu_r, afn, dt, rhist, k,
+                                   rolling_model, i_eff, eta_r)
     return (-fn * nx, -fn * ny, -fn * nz, ftx, fty, ftz, mrx, mry, mrz)
 
 
