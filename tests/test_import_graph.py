@@ -22,6 +22,7 @@ FLOORS = [
     {"tiresnow.rigs"},                                                  # the plate, tire and shear rigs
     {"tiresnow.calibration"},                                           # fitting the snow through the rigs
     {"tiresnow.checks", "tiresnow.status"},                             # a study's config checked; its progress
+    {"tiresnow.scan"},                                                  # config variants compared on the same beds
     {"tiresnow.cli"},
 ]
 FLOOR = {name: k for k, names in enumerate(FLOORS) for name in names}

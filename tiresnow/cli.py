@@ -5,6 +5,7 @@
     tiresnow view  RUN_DIR [--web [--port 9090] [--grpc-port 9876]]
     tiresnow warmup
     tiresnow status [RUN] [--configfile FILE ...] [--config KEY=VALUE ...] [--cores 2] [--stale 120]
+    tiresnow scan  SPEC.yaml [--jobs 2] [--bed-dir DIR] [--runs-dir DIR] [--out FILE] [--table]
 
 Same code path as the workflow (``tiresnow.rigs``). Configs are merged left to right over
 ``config/config.yaml``'s schema defaults. Refused in one line on stderr (``tiresnow: error:
@@ -18,6 +19,10 @@ an existing directory without them is fine; ``--force`` runs into it, replacing 
 ``status``: how far a study is, while it runs or after (:mod:`tiresnow.status`): jobs done,
 running and waiting per rule, job-seconds done and left, an ETA, the running jobs' progress; the
 study's config files, overrides and targets are its newest Snakemake run's unless given.
+
+``scan``: config variants compared on the same beds, from a spec (:mod:`tiresnow.scan`; the kept
+specs are ``config/scans/*.yaml``, their data ``docs/data/``): runs what its ``out`` file lacks,
+then prints the table; ``--table`` only prints it.
 
 Progress: on a terminal a tqdm bar; otherwise (a pipe, a log) the plain
 :class:`~tiresnow.dem.observers.ProgressLine` lines the workflow's logs hold.
@@ -127,7 +132,36 @@ def parser():
     st.add_argument("--cores", type=_integer("--cores", 1), default=2, help="cores for the ETA (default 2)")
     st.add_argument("--stale", type=_positive("--stale"), default=120.0,
                     help="seconds without a log line after which a started job counts as stopped (default 120)")
+    sc = sub.add_parser("scan", help="config variants compared on the same beds, from a spec (config/scans/)")
+    sc.add_argument("spec", type=Path, help="a scan spec (YAML; tiresnow.scan)")
+    sc.add_argument("--jobs", type=_integer("--jobs", 1), default=1,
+                    help="(variant, bed) units run side by side, one numba thread each (default 1)")
+    sc.add_argument("--bed-dir", type=Path, help="keep packed beds here and reuse them (keyed by what packing reads)")
+    sc.add_argument("--out", type=Path, help="the runs' JSON-lines file (default: the spec's out)")
+    sc.add_argument("--runs-dir", type=Path, help="keep each run's outputs under DIR/<scan>/<variant>/bed<k>/<cell>/")
+    sc.add_argument("--table", action="store_true", help="print the table of the runs in out and exit")
     return ap
+
+
+def _scan(args):
+    from dataclasses import replace
+
+    from tiresnow import scan
+
+    try:
+        spec = scan.read_spec(args.spec)
+        if args.out is not None:
+            spec = replace(spec, out=args.out)
+        if spec.out.is_dir():
+            raise _Refused(f"--out {spec.out}: a directory; a scan's out is a JSON-lines file")
+        if not args.table:
+            _check_out(spec.out.parent, force=True)  # its folder a directory we may write in, or creatable
+            scan.run_scan(spec, jobs=args.jobs, bed_dir=args.bed_dir, runs_dir=args.runs_dir,
+                          echo=lambda m: print(m, file=sys.stderr, flush=True))
+        print(scan.spec_table(spec))
+    except scan.SpecError as exc:
+        raise _Refused(str(exc)) from None
+    return 0
 
 
 def _config(paths):
@@ -252,6 +286,8 @@ def _main(args):
             return _fail(str(exc))
         print(text)
         return 0
+    if args.command == "scan":
+        return _scan(args)
     if args.command == "warmup":
         from tiresnow import rigs
 
