@@ -11,7 +11,7 @@ end) and, per round and best-of, B's cost over A's per run and per particle-step
         [--tire 5000:0.05] [--rounds 2]
 
 ``--bed-a/--bed-b``: tire beds packed with each snow (``tiresnow.dem.packing.load_bed``; e.g. the
-study's ``results/{run}/beds/tire_rep0.npz``, or ``benchmarks/snow_scan.py --bed-dir`` files);
+study's ``results/{run}/beds/tire_rep0.npz``, or ``tiresnow scan --bed-dir`` files);
 without them each snow's repeat-0 bed is packed first (minutes; not timed).
 """
 
@@ -30,7 +30,14 @@ from tiresnow.dem.packing import load_bed
 from tiresnow.rigs import make_tire_bed, run_tire_test
 from tiresnow.rigs.base import with_base
 
-from snow_scan import parse_pair  # (benchmarks/: the script's own folder is on sys.path)
+
+
+def parse_pair(text):
+    a, _, b = text.partition(":")
+    try:
+        return float(a), float(b)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected two numbers LOAD_N:SLIP") from None
 
 
 def timed_run(cfg, bed, load, slip):

@@ -760,7 +760,7 @@ properties:
         maximum: 100000
         default: 2000
       plate_resolution_bias:
-        description: "Measured relative change of plate sinkage with a finer grain (7 -> 6 mm: +0.11, benchmarks/convergence.py), stated beside the Bekker intervals, not applied [-]."
+        description: "Measured relative change of plate sinkage with a finer grain (7 -> 6 mm: +0.11, config/scans/convergence.yaml), stated beside the Bekker intervals, not applied [-]."
         type: number
         minimum: -1.0
         maximum: 1.0

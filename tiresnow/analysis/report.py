@@ -183,7 +183,7 @@ def summary_markdown(*, cfg: Mapping, config_hash: str, plates: pd.DataFrame, ca
         lines.append("- systematics beside the intervals (not in them): floor "
                      + (f"{fl:+.0%}" if fl is not None and math.isfinite(fl) else "not measured")
                      + " (deep-bed control), resolution "
-                     + (f"{rs:+.0%}" if rs is not None else "not stated") + " (7 → 6 mm grains, benchmarks/convergence.py)")
+                     + (f"{rs:+.0%}" if rs is not None else "not stated") + " (7 → 6 mm grains, config/scans/convergence.yaml)")
     for c in calibration["deep_control"]:
         lines.append(f"- deep-bed control (r = {c['plate_radius_m']:g} m, {c['load_N']:g} N, bed {c['bed_depth_deep_m']:g} m): "
                      f"sinkage {c['sinkage_deep_m'] * 1e3:.1f} mm vs {c['sinkage_standard_m'] * 1e3:.1f} mm on the standard bed "

@@ -157,7 +157,7 @@ def calibrate_bekker(plates: pd.DataFrame, *, kind: str = "standard", confidence
                            "(smallest plate, largest load): the floor stiffens the test by about this much"
                            if controls else "no deep-bed control in this study"),
             "resolution_relative_change": resolution_bias,
-            "resolution_note": "plate sinkage change with 6 mm instead of 7 mm grains (benchmarks/convergence.py; "
+            "resolution_note": "plate sinkage change with 6 mm instead of 7 mm grains (config/scans/convergence.yaml; "
                                "analysis.plate_resolution_bias), stated, not applied",
         },
     }

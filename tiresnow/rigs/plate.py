@@ -8,7 +8,7 @@ on the grains (it vanishes at rest, so the equilibrium is unchanged). The simula
 ``plate_test.symmetry: quarter`` it is one quarter of it, the disk's axis on the corner where two
 frictionless mirror walls meet, so the quarter disk carries F/4 and every force is reported for
 the whole disk (x4). The mirror walls bias the sinkage (measured: +35 % against the full bed,
-``benchmarks/domain_check.py``), so the default is the full bed.
+``config/scans/domain_plate.yaml``), so the default is the full bed.
 
 Measured every output interval: depth z of the disk's face below its first contact with the bed
 (:func:`~tiresnow.rigs.measure.plate_first_contact`: the highest grain top under the face; the
@@ -76,7 +76,7 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
     """The plate-test :class:`~tiresnow.dem.Simulation` and the plate's body index.
 
     ``symmetric``: the bed is a quarter with mirror walls (default); False: a full bed with the
-    plate at its centre (used to check the symmetry, ``benchmarks/domain_check.py``)."""
+    plate at its centre (used to check the symmetry, ``config/scans/domain_plate.yaml``)."""
     p = cfg["plate_test"]
     symmetric = plate_symmetric(cfg, symmetric)
     mats, inter = materials(cfg)

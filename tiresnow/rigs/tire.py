@@ -13,7 +13,7 @@ ends after ``travel_m``. The simulated bed is the configured one, the tire on it
 with ``tire_test.symmetry: half`` it is half the width behind a frictionless mirror wall in the
 tire's mid-plane (y = 0), so the half tire carries Fz/2 and every force is reported for the whole
 tire (x2); the mirror biases the sinkage (measured +9.6 % against the full width,
-``benchmarks/domain_check.py``), so the default is the full width.
+``config/scans/domain_tire.yaml``), so the default is the full width.
 
 Forces on the tire: Fx = total contact force along +x; motion resistance Rx = -(x-part of the
 normal contact forces); traction = x-part of the tangential contact forces; Fx = traction - Rx;
@@ -151,7 +151,7 @@ class IntervalForces:
     Why not the loads at the sample's instant: the tire's forces swing with the pressure-sintering
     search (a new set of necks every ``snow.pressure_sintering.interval_s``), and with that interval
     equal to the probe's (both 2 ms by default) every sample falls on the same phase of the swing.
-    On the compacting snow at 5 kN (docs/notes/calibration.md section 9, ``benchmarks/tire_force_sampling.py``)
+    On the compacting snow at 5 kN, every step's force recorded (docs/notes/calibration.md section 9),
     the instants read Fz 3.3 %, traction 6.8 % and Rx 5.2 % below the step averages."""
 
     def __init__(self, tire, share):
