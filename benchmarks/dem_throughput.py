@@ -62,9 +62,9 @@ def bed(quick=False):
 def bed_bond():
     from tiresnow.config import DEFAULT_CONFIG_PATH
     from tiresnow.checks import load_config
-    from tiresnow.rigs.snow import bond_model
+    from tiresnow.rigs.snowspec import snow_spec
 
-    return bond_model(load_config(DEFAULT_CONFIG_PATH))
+    return snow_spec(load_config(DEFAULT_CONFIG_PATH)).bed_bond
 
 
 def make_sim(b, threads, plate=False, bonded=False):

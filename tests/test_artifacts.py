@@ -27,13 +27,13 @@ STUDY = artifacts.study_hashes(CFG)
 
 def write_bed(path, cfg=CFG):
     from tiresnow.dem.packing import Bed
-    from tiresnow.rigs.snow import bond_model, snow_material
+    from tiresnow.rigs.snowspec import snow_spec
 
     path.parent.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(0)
     pos = rng.uniform(0.01, 0.09, (6, 3))
-    Bed(positions=pos, radii=np.full(6, 0.005), size=(0.1, 0.1), height=0.05, material=snow_material(cfg),
-        bond_pairs=np.array([[0, 1], [2, 3]]), bond_model=bond_model(cfg), seed=3).save(
+    Bed(positions=pos, radii=np.full(6, 0.005), size=(0.1, 0.1), height=0.05, material=snow_spec(cfg).grain,
+        bond_pairs=np.array([[0, 1], [2, 3]]), bond_model=snow_spec(cfg).bed_bond, seed=3).save(
         path, provenance=artifacts.provenance("bed", cfg, rig="tire"))
     return path
 
@@ -43,10 +43,10 @@ DROP_META = {"kind": "tire_drop", "load_N": 3000.0, "repeat": 0, "config_hash": 
 
 def write_checkpoint(path, cfg=CFG, meta=DROP_META):
     from tiresnow.dem import Simulation, checkpoint
-    from tiresnow.rigs.snow import snow_material
+    from tiresnow.rigs.snowspec import snow_spec
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    sim = Simulation([snow_material(cfg)], domain=((-0.1, -0.1, -0.1), (0.2, 0.2, 0.2)))
+    sim = Simulation([snow_spec(cfg).grain], domain=((-0.1, -0.1, -0.1), (0.2, 0.2, 0.2)))
     sim.add_spheres(np.array([[0.0, 0.0, 0.005], [0.02, 0.0, 0.005]]), np.array([0.005, 0.005]))
     sim.add_plane((0, 0, 0), (0, 0, 1))
     checkpoint.save(path, sim, meta, {"probe_rows": np.zeros((1, 3))})

@@ -100,14 +100,14 @@ def test_the_compacting_presets_sinter_inside_hertz_on_a_frozen_base(preset):
     engine's own search, at 0.8 of the threshold's overlap they do not."""
     from tiresnow.dem.bonds import pressed_pairs
     from tiresnow.dem.materials import contact_table
-    from tiresnow.rigs.snow import snow_material
+    from tiresnow.rigs.snowspec import snow_spec
 
     cfg = load_config(DEFAULT_CONFIG_PATH, ROOT / "config" / "snow" / preset)
     check_fidelity(cfg)
     s = cfg["snow"]
     assert s["young_modulus_Pa"] >= 5e7 and s["base"]["kind"] == "frozen" and s["removed_fraction"] > 0
     assert s != load_config()["snow"]
-    e_eff = contact_table([snow_material(cfg)]).e_eff
+    e_eff = contact_table([snow_spec(cfg).grain]).e_eff
     r = s["particle_radius_m"]
     p_s = s["pressure_sintering"]["pressure_Pa"]
     threshold = (3 * math.pi * p_s / (4 * e_eff[0, 0])) ** 2  # delta/R* at which p_m = p_s

@@ -10,8 +10,9 @@ import tiresnow.dem as dem
 from tiresnow.checks import load_config
 from tiresnow.dem import BondModel
 from tiresnow.dem.packing import Bed
-from tiresnow.rigs.base import ANCHOR_GAP, add_bed, base_bond, base_spec, check_base, with_base
-from tiresnow.rigs.snow import SNOW, STEEL, bond_model, materials, simulation_options, snow_material
+from tiresnow.rigs.base import ANCHOR_GAP, add_bed, base_spec, check_base, with_base
+from tiresnow.rigs.snow import simulation_options
+from tiresnow.rigs.snowspec import SNOW, STEEL, snow_spec
 
 STRENGTH = 5e4  # a tenth of the default: the base bonds break at 0.2 r of elastic slip, where the small-strain
 # closed forms hold (at 5e5 Pa they break only at 2 r of slip, the bond tilted by 40 degrees; measured)
@@ -32,12 +33,11 @@ def slab(kind, n=3, slab_bond=None):
     k = np.arange(n * n).reshape(n, n)
     pairs = np.concatenate([np.stack([k[:-1].ravel(), k[1:].ravel()], 1),
                             np.stack([k[:, :-1].ravel(), k[:, 1:].ravel()], 1)]) if n > 1 else np.zeros((0, 2), int)
-    bed = Bed(pos, np.full(n * n, r), (0.5, 0.5), 2 * r, snow_material(cfg), pairs,
-              slab_bond or bond_model(cfg), base=base_spec(cfg))
-    mats, inter = materials(cfg)
-    sim = dem.Simulation(mats, interactions=inter, domain=((-0.1, -0.1, -0.1), (1.0, 1.0, 0.3)),
-                         **simulation_options(cfg))
-    idx, _ = add_bed(sim, cfg, bed, SNOW)
+    snow = snow_spec(cfg)
+    bed = Bed(pos, np.full(n * n, r), (0.5, 0.5), 2 * r, snow.grain, pairs,
+              slab_bond or snow.bed_bond, base=base_spec(cfg))
+    sim = dem.Simulation(domain=((-0.1, -0.1, -0.1), (1.0, 1.0, 0.3)), **simulation_options(cfg, snow))
+    idx, _ = add_bed(sim, snow, bed, SNOW)
     sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
     sim.run(0.01)  # at rest on the floor
     return sim, idx, cfg
@@ -73,7 +73,7 @@ def test_a_frozen_slab_holds_elastically_until_the_base_bonds_reach_their_streng
                       shear_strength=1e9)
     sim, idx, cfg = slab("frozen", n=8, slab_bond=stiff)
     r = cfg["snow"]["particle_radius_m"]
-    bb = base_bond(cfg)
+    bb = snow_spec(cfg).base_bond
     area = math.pi * (bb.radius_ratio * r) ** 2
     n = len(idx)
     assert len(sim.bonds_ij) == 112 + n and sim.fixed.sum() == n  # 112 slab bonds, one base bond per grain
@@ -97,7 +97,7 @@ def test_a_single_frozen_grain_fails_in_bending_at_its_closed_form():
     (below the shear limit S pi r_b^2): the full criterion acts on the base."""
     sim, idx, cfg = slab("frozen", n=1)
     r = cfg["snow"]["particle_radius_m"]
-    rb = base_bond(cfg).radius_ratio * r
+    rb = snow_spec(cfg).base_bond.radius_ratio * r
     lever = 0.5 * (2 + ANCHOR_GAP) * r
     f_bend = STRENGTH * math.pi * rb**3 / (4 * lever)
     rows = pull_ramp(sim, idx, 2 * f_bend, 0.15)
@@ -133,19 +133,18 @@ def test_a_rough_base_fixes_the_grains_on_the_floor_and_cuts_their_bonds_to_the_
     # a grain resting on the fixed layer is held by it: two layers, the top one free
     r = cfg["snow"]["particle_radius_m"]
     pos = np.array([[0.05, 0.05, r], [0.05 + 2 * r, 0.05, r], [0.05 + r, 0.05, r * (1 + math.sqrt(3))]])
-    bed = Bed(pos, np.full(3, r), (0.5, 0.5), 4 * r, snow_material(cfg), np.array([[0, 2], [1, 2], [0, 1]]),
-              bond_model(cfg), base=base_spec(cfg))
-    mats, inter = materials(cfg)
-    sim = dem.Simulation(mats, interactions=inter, domain=((-0.1, -0.1, -0.1), (1.0, 1.0, 0.3)),
-                         **simulation_options(cfg))
-    idx, base = add_bed(sim, cfg, bed, SNOW)
+    snow = snow_spec(cfg)
+    bed = Bed(pos, np.full(3, r), (0.5, 0.5), 4 * r, snow.grain, np.array([[0, 2], [1, 2], [0, 1]]),
+              snow.bed_bond, base=base_spec(cfg))
+    sim = dem.Simulation(domain=((-0.1, -0.1, -0.1), (1.0, 1.0, 0.3)), **simulation_options(cfg, snow))
+    idx, base = add_bed(sim, snow, bed, SNOW)
     assert sim.fixed.tolist() == [True, True, False]
     assert sim.bonds_ij.tolist() == [[0, 1]]  # the free grain's bonds to the fixed layer are cut
 
 
 def test_a_bed_made_for_another_base_is_refused_naming_the_key():
     frozen, frictional = base_cfg("frozen"), base_cfg("frictional")
-    bed = Bed(np.zeros((1, 3)) + 0.007, np.full(1, 0.007), (0.1, 0.1), 0.02, snow_material(frozen))
+    bed = Bed(np.zeros((1, 3)) + 0.007, np.full(1, 0.007), (0.1, 0.1), 0.02, snow_spec(frozen).grain)
     check_base(frictional, bed)  # a bed recorded before bases existed: the frictional floor
     with pytest.raises(ValueError, match="snow.base"):
         check_base(frozen, bed)

@@ -64,9 +64,9 @@ def shares_bed(cfg) -> bool:
 
 def rebond(bed, cfg):
     """``bed`` with the bond model of ``cfg``'s snow (same grains, same bond pairs)."""
-    from tiresnow.rigs.snow import bond_model
+    from tiresnow.rigs.snowspec import snow_spec
 
-    model = bond_model(cfg)
+    model = snow_spec(cfg).bed_bond
     if (model is None) != (bed.bond_model is None) or (model is not None and model.gap_tolerance != bed.bond_model.gap_tolerance):
         raise ValueError("rebond: the candidate's bonds would glue other pairs (bonds switched on/off or "
                          "gap_tolerance changed); pack its own bed")

@@ -4,6 +4,8 @@
 - :func:`run_tire_test`   tire driven over snow at a load and slip (from a shared :func:`drop_tire`
   checkpoint or dropping it itself), :mod:`~tiresnow.rigs.tire`
 - :func:`make_plate_bed`, :func:`make_tire_bed`  the configured snow beds, :mod:`~tiresnow.rigs.snow`
+- :func:`~tiresnow.rigs.snowspec.snow_spec`  the snow resolved once: grain and body materials, pair
+  overrides, the bed's bond, the frozen base's, the sintered necks', :mod:`~tiresnow.rigs.snowspec`
 - the bed's base on its floor (``snow.base``: frictional, rough, frozen), :mod:`~tiresnow.rigs.base`
 - :class:`RunRecorder`    rerun recording of a run (writer), :mod:`~tiresnow.rigs.recording`; read back by
   :mod:`~tiresnow.rigs.rrd`, opened by :mod:`~tiresnow.rigs.viewer`, coloured by :mod:`~tiresnow.rigs.colors`

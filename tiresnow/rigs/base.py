@@ -28,7 +28,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from tiresnow.dem import BondModel
+from .snowspec import snow_spec
 
 KINDS = ("frictional", "rough", "frozen")
 ANCHOR_GAP = 0.25  # frozen: an anchor's top lies this many grain radii below its grain's bottom
@@ -37,11 +37,7 @@ BOTTOM_LAYER_RADII = 1.6  # the bottom layer: free grains whose centres start th
 
 def base_spec(cfg) -> dict:
     """What identifies the base of ``cfg`` (stored in the bed, compared by the rigs)."""
-    b = cfg["snow"]["base"]
-    spec = {"kind": str(b["kind"])}
-    if spec["kind"] == "frozen":
-        spec["strength_Pa"] = float(b["strength_Pa"])
-    return spec
+    return dict(snow_spec(cfg).base)
 
 
 def bed_base(bed) -> dict:
@@ -57,20 +53,14 @@ def with_base(bed, cfg):
 
 def check_base(cfg, bed):
     """Refuse a bed made for another base than ``snow.base`` (one line naming the key)."""
-    want, have = base_spec(cfg), bed_base(bed)
+    _check_base(base_spec(cfg), bed)
+
+
+def _check_base(want, bed):
+    have = bed_base(bed)
     if want != have:
         raise ValueError(f"snow.base = {want} but the bed was made for base {have}: pack the bed again "
                          f"for this base (a bed is not reused across bases)")
-
-
-def base_bond(cfg) -> BondModel:
-    """The frozen base's bond: ``snow.bonds``' law with tensile = shear strength ``snow.base.strength_Pa``."""
-    b = cfg["snow"]["bonds"]
-    s = float(cfg["snow"]["base"]["strength_Pa"])
-    return BondModel(young_modulus=b["young_modulus_Pa"], stiffness_ratio=b["stiffness_ratio"],
-                     radius_ratio=b["radius_ratio"], tensile_strength=s, shear_strength=s,
-                     compressive_strength=b["compressive_strength_Pa"], damping=b["damping"],
-                     gap_tolerance=b["gap_tolerance"])
 
 
 def floor_grains(positions, radii, gap_tolerance):
@@ -88,12 +78,12 @@ class Base:
     bonds: np.ndarray
 
     @classmethod
-    def of(cls, sim, cfg):
+    def of(cls, sim, snow):
         """The base as it stands in ``sim``: its fixed spheres, and the bonds with exactly one end
         fixed (a frozen base's bonds, and any neck pressure-sintered onto a rough layer)."""
         fixed = np.flatnonzero(sim.fixed)
         ends = sim.fixed[sim.bonds_ij] if len(sim.bonds_ij) else np.zeros((0, 2), bool)
-        return cls(str(cfg["snow"]["base"]["kind"]), fixed, np.flatnonzero(ends.sum(axis=1) == 1))
+        return cls(snow.base["kind"], fixed, np.flatnonzero(ends.sum(axis=1) == 1))
 
     def broken(self, sim) -> int:
         """Base bonds broken so far."""
@@ -106,16 +96,16 @@ class Base:
         return (BOTTOM_LAYER_RADII + (2.0 if self.kind == "rough" else 0.0)) * mean_radius
 
 
-def add_bed(sim, cfg, bed, material):
+def add_bed(sim, snow, bed, material):
     """Put ``bed`` into ``sim`` (spheres and bonds, no walls: the rig adds its own) on the base of
-    ``snow.base``, as the snow's ``material`` (also the anchors'). Refuses a bed made for another
-    base. Returns ``(sphere indices of the bed's grains, Base)``."""
-    check_base(cfg, bed)
-    kind = cfg["snow"]["base"]["kind"]
+    the snow (a :class:`~tiresnow.rigs.snowspec.SnowSpec`), as its ``material`` (also the anchors').
+    Refuses a bed made for another base. Returns ``(sphere indices of the bed's grains, Base)``."""
+    _check_base(dict(snow.base), bed)
+    kind = snow.base["kind"]
     none = np.zeros(0, dtype=np.int64)
     if kind == "frictional":
         return bed.add_to(sim, material=material, walls=False), Base(kind, none, none)
-    on_floor = np.flatnonzero(floor_grains(bed.positions, bed.radii, cfg["snow"]["bonds"]["gap_tolerance"]))
+    on_floor = np.flatnonzero(floor_grains(bed.positions, bed.radii, snow.gap_tolerance))
     if kind == "rough":
         pairs = bed.bond_pairs
         held = np.isin(pairs, on_floor)
@@ -133,7 +123,7 @@ def add_bed(sim, cfg, bed, material):
     a_idx = sim.add_spheres(anchors, r, material=material, fixed=True)
     b0 = len(sim.bonds_ij)
     try:
-        sim.add_bonds(base_bond(cfg), pairs=np.stack([grains, a_idx], axis=1))
+        sim.add_bonds(snow.base_bond, pairs=np.stack([grains, a_idx], axis=1))
     except ValueError as err:
         raise ValueError(f"snow.base.strength_Pa / snow.bonds (the frozen base's bonds): {err}") from None
     return idx, Base(kind, a_idx.astype(np.int64), np.arange(b0, len(sim.bonds_ij)))

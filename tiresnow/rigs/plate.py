@@ -46,8 +46,8 @@ from .base import Base, add_bed
 from .measure import overlap_summary, plate_density, plate_first_contact
 from .probe import attach_probe, finish_run
 from .unload import applied_load, unload_plate
-from .snow import (PLATE_DIAMETERS, SNOW, STEEL, SYMMETRY, attach_sintering, materials, plate_symmetric,
-                   simulation_options)
+from .snow import PLATE_DIAMETERS, attach_sintering, plate_symmetric, simulation_options
+from .snowspec import SNOW, STEEL, SYMMETRY, snow_spec
 
 QUARTER = 4.0  # the simulated quarter disk carries 1/4 of the load
 
@@ -79,12 +79,11 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
     plate at its centre (used to check the symmetry, ``config/scans/domain_plate.yaml``)."""
     p = cfg["plate_test"]
     symmetric = plate_symmetric(cfg, symmetric)
-    mats, inter = materials(cfg)
+    snow = snow_spec(cfg)
     lx, ly = bed.size
     top = bed.height * 3 + 0.2
-    sim = dem.Simulation(mats, interactions=inter, domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, top)),
-                         **simulation_options(cfg))
-    add_bed(sim, cfg, bed, SNOW)
+    sim = dem.Simulation(domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, top)), **simulation_options(cfg, snow))
+    add_bed(sim, snow, bed, SNOW)
     share = QUARTER if symmetric else 1.0
     side = SYMMETRY if symmetric else STEEL
     sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
@@ -93,7 +92,7 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
     sim.add_plane((lx, 0, 0), (-1, 0, 0), STEEL)
     sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
     thick = p["plate_thickness_m"]
-    gap = 0.25 * cfg["snow"]["particle_radius_m"]
+    gap = 0.25 * snow.particle_radius_m
     ramp = ([0.0, p["load_ramp_s"]], [[0, 0, 0, 0, 0, 0], [0, 0, -load_N / share, 0, 0, 0]])
     centre = (0.0, 0.0) if symmetric else (0.5 * lx, 0.5 * ly)
     z0 = plate_zero(bed, centre, radius_m) + 0.5 * thick + gap
@@ -101,7 +100,7 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
                                   mass=p["plate_mass_kg"] / share,
                                   inertia=(1.0, 1.0, 1.0), free=(False, False, True, False, False, False),
                                   load=ramp, damping=p["damping_N_s_m"] / share))
-    attach_sintering(sim, cfg)
+    attach_sintering(sim, snow)
     return sim, plate, share
 
 
@@ -182,7 +181,7 @@ def _plate_run(cfg, bed, radius_m, load_N, out_dir, progress, symmetric):
     rho = plate_density(sim.positions, sim.masses, centre, radius_m, c[2] - half_t, area=footprint)
     summary.update({"density_before_kg_m3": rho_before, "density_under_plate_kg_m3": rho,
                     "column_mass_retained": float(rho * footprint * (c[2] - half_t) / mass_before)})
-    base = Base.of(sim, cfg)
+    base = Base.of(sim, snow_spec(cfg))
     summary.update({"base": base.kind, "base_fixed_spheres": int(len(base.fixed)), "base_bonds": int(len(base.bonds)),
                     "base_bonds_broken": base.broken(sim)})
     # the unload step (Wong's unloading modulus, tiresnow/rigs/unload.py), after the loaded state is measured

@@ -56,7 +56,8 @@ import tiresnow.dem as dem
 
 from . import runlock
 from .probe import attach_probe, finish_run
-from .snow import SNOW, STEEL, SYMMETRY, _pack, attach_sintering, check_contacts, materials, simulation_options
+from .snow import _pack, attach_sintering, check_contacts, simulation_options
+from .snowspec import SNOW, STEEL, SYMMETRY, snow_spec
 
 BOX_DIAMETERS = 10.0
 HEIGHT_DIAMETERS = 6.0
@@ -122,13 +123,12 @@ def build_shear_simulation(cfg, bed, normal_stress_Pa):
     """The shear-box :class:`~tiresnow.dem.Simulation` and its body indices
     ``{"lower": (back, front), "upper": (back, front), "lid": k}`` and the floor plane index."""
     s = cfg["shear_test"]
-    mats, inter = materials(cfg)
+    snow = snow_spec(cfg)
     lx, ly = bed.size
     size = max(lx, ly)
     zs = shear_plane_height(bed, s["shear_gap_m"])
-    sim = dem.Simulation(mats, interactions=inter,
-                         domain=((-0.5 * size, -0.05, -0.05), (lx + 0.5 * size, ly + 0.05, 3 * bed.height + 0.2)),
-                         **dict(simulation_options(cfg), sleep=None))  # dem.sleep: tire and plate rigs only
+    sim = dem.Simulation(domain=((-0.5 * size, -0.05, -0.05), (lx + 0.5 * size, ly + 0.05, 3 * bed.height + 0.2)),
+                         **dict(simulation_options(cfg, snow), sleep=None))  # dem.sleep: tire and plate rigs only
     bed.add_to(sim, material=SNOW, walls=False)
     floor = sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
     sim.add_plane((0, 0, 0), (0, 1, 0), SYMMETRY)
@@ -136,7 +136,7 @@ def build_shear_simulation(cfg, bed, normal_stress_Pa):
 
     rho = WALL_RADIUS_FACTOR * size
     h = 0.5 * size  # wall half-thickness: 2h = L > the travel (<= L/4)
-    edge = 0.1 * cfg["snow"]["particle_radius_m"]
+    edge = 0.1 * snow.particle_radius_m
     t_shear = s["load_ramp_s"] + s["settle_s"]
     v = s["shear_speed_m_s"]
     drive = ([0.0, t_shear, t_shear + RAMP_S], [[0] * 6, [0] * 6, [v, 0, 0, 0, 0, 0]])
@@ -157,7 +157,7 @@ def build_shear_simulation(cfg, bed, normal_stress_Pa):
     lid = sim.add_body(dem.disk(size, thick, position=(0.5 * lx, 0.5 * ly, lid_start_height(bed) + 0.5 * thick),
                                 material=STEEL, mass=s["lid_mass_kg"], free=(False, False, True, False, False, False),
                                 velocity=drive, load=ramp, damping=s["damping_N_s_m"]))
-    attach_sintering(sim, cfg)
+    attach_sintering(sim, snow)
     return sim, {"lower": lower, "upper": upper, "lid": lid, "floor": floor, "shear_start_s": t_shear,
                  "shear_plane_m": zs, "load_N": load}
 

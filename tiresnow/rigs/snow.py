@@ -1,9 +1,7 @@
-"""The study's materials, snow beds and fidelity floors, built from the validated config.
-
-Material indices used by every rig simulation:
-
-    SNOW = 0 (the grains), RUBBER = 1 (tire), STEEL = 2 (plate, box walls),
-    SYMMETRY = 3 (frictionless mirror walls for half/quarter domains)
+"""The study's snow beds and fidelity floors, and what every rig's simulation shares, built from
+the validated config; the snow's engine objects (materials, bonds, base, sintering) are resolved
+once by :func:`~tiresnow.rigs.snowspec.snow_spec`, with the material indices SNOW, RUBBER, STEEL,
+SYMMETRY.
 
 Fidelity floors (coarse-graining may not go below them; :func:`check_fidelity`):
 
@@ -16,15 +14,11 @@ Fidelity floors (coarse-graining may not go below them; :func:`check_fidelity`):
 from __future__ import annotations
 
 import math
-from dataclasses import replace
-
-from tiresnow.dem import BondModel, Material
 from tiresnow.dem.packing import Bed, pack_bed
 from tiresnow.terramechanics import parse_tire_size
 
 from .base import with_base
-
-SNOW, RUBBER, STEEL, SYMMETRY = 0, 1, 2, 3
+from .snowspec import RUBBER, SNOW, STEEL, SYMMETRY, SnowSpec, snow_spec
 
 PLATE_DIAMETERS = 10.0
 DEPTH_DIAMETERS = 6.0
@@ -32,73 +26,16 @@ CONTACT_DIAMETERS = 8.0
 NOMINAL_SINKAGE_M = 0.0211
 
 
-def snow_material(cfg) -> Material:
-    s = cfg["snow"]
-    return Material(young_modulus=s["young_modulus_Pa"], poisson_ratio=s["poisson_ratio"],
-                    density=s["density_kg_m3"], restitution=s["restitution"], friction=s["friction"],
-                    rolling_friction=s["rolling_friction"],
-                    cohesion_energy_density=s["cohesion_energy_density_J_m3"],
-                    yield_pressure=s["yield_pressure_Pa"], sinter_strength=s["sinter_strength_Pa"])
-
-
-def _bed_bond(cfg) -> BondModel:
-    """The bond of ``snow.bonds`` (whether or not the bed glues it)."""
-    b = cfg["snow"]["bonds"]
-    return BondModel(young_modulus=b["young_modulus_Pa"], stiffness_ratio=b["stiffness_ratio"],
-                     radius_ratio=b["radius_ratio"], tensile_strength=b["tensile_strength_Pa"],
-                     shear_strength=b["shear_strength_Pa"],
-                     compressive_strength=b["compressive_strength_Pa"], damping=b["damping"],
-                     gap_tolerance=b["gap_tolerance"])
-
-
-def bond_model(cfg) -> BondModel | None:
-    """The bond glued when the bed is made (None when ``snow.bonds.enabled`` is false)."""
-    return _bed_bond(cfg) if cfg["snow"]["bonds"]["enabled"] else None
-
-
-def sintering_model(cfg) -> BondModel | None:
-    """The bond that pressed grains sinter into during a run (``snow.pressure_sintering``; None
-    when its ``pressure_Pa`` is 0): its own modulus and radius ratio, the rest as ``snow.bonds``."""
-    ps = cfg["snow"]["pressure_sintering"]
-    if ps["pressure_Pa"] == 0:
-        return None
-    return replace(_bed_bond(cfg), young_modulus=ps["young_modulus_Pa"], radius_ratio=ps["radius_ratio"])
-
-
-def attach_sintering(sim, cfg):
-    """Enable pressure sintering on a rig's simulation when the config asks for it; a neck too
-    stiff for the time step is refused naming the key."""
-    model = sintering_model(cfg)
-    if model is None:
+def attach_sintering(sim, snow: SnowSpec):
+    """Enable pressure sintering on a rig's simulation when the snow has it; a neck too stiff for
+    the time step is refused naming the key."""
+    if snow.sinter_bond is None:
         return
-    ps = cfg["snow"]["pressure_sintering"]
     try:
-        sim.enable_pressure_sintering(model, ps["pressure_Pa"], ps["interval_s"])
+        sim.enable_pressure_sintering(snow.sinter_bond, snow.sinter_pressure_Pa, snow.sinter_interval_s)
     except ValueError as err:
-        raise ValueError(f"snow.pressure_sintering.young_modulus_Pa = {ps['young_modulus_Pa']:g} (with radius_ratio "
-                         f"{ps['radius_ratio']:g}) is too stiff for the time step: {err}") from None
-
-
-def materials(cfg):
-    """``(materials, interactions)`` for :class:`tiresnow.dem.Simulation` (indices as above)."""
-    snow = snow_material(cfg)
-    rubber = Material(young_modulus=cfg["rubber"]["young_modulus_Pa"], poisson_ratio=cfg["rubber"]["poisson_ratio"],
-                      density=1000.0, restitution=0.5, friction=0.5, rolling_friction=0.0)
-    steel = Material(young_modulus=cfg["steel"]["young_modulus_Pa"], poisson_ratio=cfg["steel"]["poisson_ratio"],
-                     density=7800.0, restitution=0.5, friction=0.3, rolling_friction=0.0)
-    mirror = Material(young_modulus=cfg["steel"]["young_modulus_Pa"], poisson_ratio=cfg["steel"]["poisson_ratio"],
-                      density=7800.0, restitution=snow.restitution, friction=0.0, rolling_friction=0.0)
-
-    def pair(p):
-        return {"restitution": p["restitution"], "friction": p["friction"],
-                "rolling_friction": p["rolling_friction"],
-                "cohesion_energy_density": p["cohesion_energy_density_J_m3"]}
-
-    interactions = {(SNOW, RUBBER): pair(cfg["contact"]["snow_rubber"]),
-                    (SNOW, STEEL): pair(cfg["contact"]["snow_steel"]),
-                    (SNOW, SYMMETRY): {"friction": 0.0, "rolling_friction": 0.0,
-                                       "cohesion_energy_density": 0.0}}
-    return [snow, rubber, steel, mirror], interactions
+        raise ValueError(f"snow.pressure_sintering.young_modulus_Pa = {snow.sinter_bond.young_modulus:g} (with "
+                         f"radius_ratio {snow.sinter_bond.radius_ratio:g}) is too stiff for the time step: {err}") from None
 
 
 _PAIR_KEYS = {(SNOW, SNOW): "snow.cohesion_energy_density_J_m3",
@@ -112,7 +49,8 @@ def check_contacts(cfg):
     it alone squashes a contact)."""
     from tiresnow.dem.materials import contact_table
 
-    mats, inter = materials(cfg)
+    snow = snow_spec(cfg)
+    mats, inter = snow.materials, snow.interactions
     for pair, key in _PAIR_KEYS.items():
         try:
             contact_table([mats[pair[0]], mats[pair[1]]] if pair[0] != pair[1] else [mats[pair[0]]],
@@ -121,16 +59,17 @@ def check_contacts(cfg):
             raise ValueError(f"{key}: {err}") from None
 
 
-def simulation_options(cfg):
-    """Keyword arguments shared by every rig's :class:`~tiresnow.dem.Simulation`."""
+def simulation_options(cfg, snow: SnowSpec):
+    """Keyword arguments shared by every rig's :class:`~tiresnow.dem.Simulation` (with the snow's
+    materials and pair overrides)."""
     from tiresnow.dem.sleep import SleepCriterion
 
     d = cfg["dem"]
     z = d["sleep"]
     sleep = (SleepCriterion(z["speed_m_s"], z["rest_time_s"], z["body_distance_m"]) if z["enabled"] else None)
-    return {"dt_fraction": d["dt_fraction"], "rolling_model": cfg["snow"]["rolling_model"],
-            "rolling_damping": cfg["snow"]["rolling_damping"],
-            "skin": d["skin_fraction"] * cfg["snow"]["particle_radius_m"],
+    return {"materials": list(snow.materials), "interactions": snow.interactions,
+            "dt_fraction": d["dt_fraction"], "rolling_model": snow.rolling_model,
+            "rolling_damping": snow.rolling_damping, "skin": d["skin_fraction"] * snow.particle_radius_m,
             "n_chunks": d["threads"], "sleep": sleep}
 
 
@@ -167,16 +106,14 @@ def check_fidelity(cfg, which=("plate", "tire")):
 def _pack(cfg, size, depth, seed, progress=None) -> Bed:
     """A bed packed on the frictional floor, recorded for the base of ``snow.base`` (which the rigs
     apply when they build their simulation, :mod:`~tiresnow.rigs.base`)."""
-    s = cfg["snow"]
     return with_base(_pack_grains(cfg, size, depth, seed, progress), cfg)
 
 
 def _pack_grains(cfg, size, depth, seed, progress=None) -> Bed:
-    s = cfg["snow"]
-    return pack_bed(size, depth, s["particle_radius_m"], snow_material(cfg), radius_spread=s["radius_spread"],
-                    seed=seed, bond_model=bond_model(cfg), rolling_model=s["rolling_model"],
-                    removed_fraction=s["removed_fraction"],
-                    n_chunks=cfg["dem"]["threads"], progress=progress)
+    snow = snow_spec(cfg)
+    return pack_bed(size, depth, snow.particle_radius_m, snow.grain, radius_spread=snow.radius_spread,
+                    seed=seed, bond_model=snow.bed_bond, rolling_model=snow.rolling_model,
+                    removed_fraction=snow.removed_fraction, n_chunks=cfg["dem"]["threads"], progress=progress)
 
 
 def plate_symmetric(cfg, symmetric=None):

@@ -60,8 +60,8 @@ from .measure import (bed_motion, detect_steady, overlap_summary, rut_at_station
                       steady_drift_tolerance, track_density, window_drift)
 from .base import Base, add_bed
 from .probe import attach_probe, finish_run, probe_interval_steps
-from .snow import (RUBBER, SNOW, STEEL, SYMMETRY, attach_sintering, materials, simulation_options, tire_geometry,
-                   tire_symmetric)
+from .snow import attach_sintering, simulation_options, tire_geometry, tire_symmetric
+from .snowspec import RUBBER, SNOW, STEEL, SYMMETRY, snow_spec
 
 HALF = 2.0  # the simulated half tire carries Fz / 2
 FORCE_SUBSAMPLES = 10  # the force columns: mean of this many evenly spaced steps per probe interval
@@ -106,12 +106,11 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
     t = cfg["tire_test"]
     symmetric = tire_symmetric(cfg, symmetric)
     r, b = tire_geometry(cfg)
-    mats, inter = materials(cfg)
+    snow = snow_spec(cfg)
     lx, ly = bed.size
-    sim = dem.Simulation(mats, interactions=inter,
-                         domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, bed.height + 5.0)),  # room for ejecta
-                         **simulation_options(cfg))
-    idx, _ = add_bed(sim, cfg, bed, SNOW)
+    sim = dem.Simulation(domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, bed.height + 5.0)),  # room for ejecta
+                         **simulation_options(cfg, snow))
+    idx, _ = add_bed(sim, snow, bed, SNOW)
     if rigid_bed:
         sim.fixed[idx] = True
     share = HALF if symmetric else 1.0
@@ -121,7 +120,7 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
     sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
     sim.add_plane((0, 0, 0), (1, 0, 0), STEEL)
     sim.add_plane((lx, 0, 0), (-1, 0, 0), STEEL)
-    gap = 0.25 * cfg["snow"]["particle_radius_m"]
+    gap = 0.25 * snow.particle_radius_m
     z0 = bed.surface_height + r + gap
     fz = load_N / share
     t_drop, v = t["drop_time_s"], t["speed_m_s"]
@@ -134,7 +133,7 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
                                   position=(start_x(cfg), y0, z0), material=RUBBER, mass=m,
                                   inertia=(inertia,) * 3, free=(False, False, True, False, False, False),
                                   load=load, velocity=vel, damping=t["damping_N_s_m"] / share))
-    attach_sintering(sim, cfg)
+    attach_sintering(sim, snow)
     return sim, tire, share
 
 
@@ -448,7 +447,7 @@ def _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symm
     half_contact = math.sqrt(2.0 * r * h0 - h0 * h0)  # R sin(theta_f)
     under = (np.abs(sim.positions[:, 0] - c[0]) < half_contact) & (np.abs(sim.positions[:, 1] - c[1]) < 0.5 * b)
     summary.update(overlap_summary(sim.positions, sim.radii, under))
-    base = Base.of(sim, cfg)
+    base = Base.of(sim, snow_spec(cfg))
     summary.update({"base": base.kind, "base_fixed_spheres": int(len(base.fixed)), "base_bonds": int(len(base.bonds)),
                     "base_bonds_broken": base.broken(sim)})
     summary.update(bed_motion(drive_pos, sim.positions, sim.velocities, ~sim.fixed, base.bottom_cut(grain),
