@@ -315,7 +315,7 @@ properties:
         maximum: 1000.0
         default: 10.0
       symmetry:
-        description: "Simulated domain: none (the whole bed) or quarter (two frictionless mirror walls through the plate axis; measured: +35 % sinkage against the full bed, see docs/domain.md)."
+        description: "Simulated domain: none (the whole bed) or quarter (two frictionless mirror walls through the plate axis; it biases the sinkage, measured in docs/domain.md)."
         type: string
         enum: [none, quarter]
         default: none
@@ -468,7 +468,7 @@ properties:
         maximum: 1000.0
         default: 20.0
       symmetry:
-        description: "Simulated domain: none (the whole width) or half (a frictionless mirror wall in the tire mid-plane; measured: +9.6 % sinkage against the full width, see docs/domain.md)."
+        description: "Simulated domain: none (the whole width) or half (a frictionless mirror wall in the tire mid-plane; it biases the sinkage, measured in docs/domain.md)."
         type: string
         enum: [none, half]
         default: none

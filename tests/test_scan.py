@@ -94,3 +94,14 @@ def test_a_scan_runs_each_variant_on_the_same_grains_and_resumes_without_rerunni
     assert scan.units(scan.read_spec(path)) == []                     # resumed: nothing left to run
     assert cli.main(["scan", str(path)]) == 0 and len(scan.read_rows(out)) == 2
     assert json.loads(out.read_text().splitlines()[0])["scan"] == "spec"
+
+
+@pytest.mark.parametrize("spec", sorted((ROOT / "config" / "scans").glob("*.yaml")), ids=lambda p: p.stem)
+def test_each_kept_spec_reads_and_keeps_its_runs_in_docs_data(spec):
+    s = scan.read_spec(spec)  # every variant's config checked, fidelity floors included
+    assert s.out.parent.as_posix() == "docs/data" and s.out.name == f"{spec.stem}.jsonl"
+    assert len(s.variants) >= 2 or s.wander, "a scan compares variants (or reads a run's wander)"
+    if (ROOT / s.out).exists():  # kept runs: of this spec's variants and cells
+        rows = scan.read_rows(ROOT / s.out)
+        cells = {scan._cell_name("tire", *c) for c in s.tire} | {scan._cell_name("plate", *c) for c in s.plate}
+        assert {r["variant"] for r in rows} <= set(s.variants) and {r["cell"] for r in rows} <= cells

@@ -21,7 +21,8 @@ FULL = load_config()
 DESIGN = {"run", "plate_test.radii_m", "plate_test.loads_N", "plate_test.bed_repeats", "tire_test.loads_N",
           "tire_test.slips", "tire_test.repeats", "shear_test.normal_stresses_Pa"}
 OVERLAYS = sorted(p.relative_to(ROOT / "config").as_posix() for p in (ROOT / "config").rglob("*.yaml")
-                  if p.name not in ("config.yaml", "schema.yaml"))
+                  if p.name not in ("config.yaml", "schema.yaml")
+                  and p.parent.name != "scans")  # scan specs (tiresnow.scan), not config overlays
 
 
 def _walk(schema, path=""):

@@ -7,8 +7,8 @@ held, and a load-frame damper ``damping_N_s_m`` (force -c v) keeps the light dis
 on the grains (it vanishes at rest, so the equilibrium is unchanged). The simulated bed is the paper's footprint with the disk at its centre; with
 ``plate_test.symmetry: quarter`` it is one quarter of it, the disk's axis on the corner where two
 frictionless mirror walls meet, so the quarter disk carries F/4 and every force is reported for
-the whole disk (x4). The mirror walls bias the sinkage (measured: +35 % against the full bed,
-``config/scans/domain_plate.yaml``), so the default is the full bed.
+the whole disk (x4). The mirror walls bias the sinkage (measured against the full bed:
+docs/domain.md), so the default is the full bed.
 
 Measured every output interval: depth z of the disk's face below its first contact with the bed
 (:func:`~tiresnow.rigs.measure.plate_first_contact`: the highest grain top under the face; the

@@ -12,8 +12,8 @@ free (a vertical damper ``damping_N_s_m``, force -c v_z, keeps the tire from rat
 ends after ``travel_m``. The simulated bed is the configured one, the tire on its centre line;
 with ``tire_test.symmetry: half`` it is half the width behind a frictionless mirror wall in the
 tire's mid-plane (y = 0), so the half tire carries Fz/2 and every force is reported for the whole
-tire (x2); the mirror biases the sinkage (measured +9.6 % against the full width,
-``config/scans/domain_tire.yaml``), so the default is the full width.
+tire (x2); the mirror biases the sinkage (measured against the full width: docs/domain.md), so
+the default is the full width.
 
 Forces on the tire: Fx = total contact force along +x; motion resistance Rx = -(x-part of the
 normal contact forces); traction = x-part of the tangential contact forces; Fx = traction - Rx;
