@@ -199,11 +199,12 @@ def _cell_name(rig, a, b):
 
 
 def _packing_key(cfg, rig):
-    """What a bed's grains depend on: the snow less its base and pressure sintering (applied when a
-    run is built), the engine less its sleep criterion, and the rig's bed section."""
+    """What a bed's grains depend on (:func:`tiresnow.rigs.snow.make_plate_bed` and ``make_tire_bed``
+    read these and nothing else): the snow less its base and pressure sintering (applied when a run
+    is built), the engine's thread count (its time step and sleep criterion are the runs'), and the
+    rig's bed section."""
     snow = {k: v for k, v in cfg["snow"].items() if k not in ("base", "pressure_sintering")}
-    dem = {k: v for k, v in cfg["dem"].items() if k != "sleep"}
-    return config_hash({"snow": snow, "dem": dem, "rig": cfg[f"{rig}_test"], "rig_name": rig})
+    return config_hash({"snow": snow, "threads": cfg["dem"]["threads"], "rig": cfg[f"{rig}_test"], "rig_name": rig})
 
 
 @dataclass

@@ -1,0 +1,13 @@
+description: "The time step on the compacting snow (compacting_stiff): dem.dt_fraction 0.12 (its value) against larger fractions, the same beds"
+configfiles: [../snow/compacting_stiff.yaml]
+set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}   # a smaller plate bed: the step's effect, not Bekker's
+variants:
+  dt0.12: {}
+  dt0.18: {dem: {dt_fraction: 0.18}}
+  dt0.24: {dem: {dt_fraction: 0.24}}
+beds: 3
+tire: [[3000, 0.05], [5000, 0.15]]
+plate: [[0.1, 5000]]
+keys: [dt_s, sinkage_m, motion_resistance_N, traction_N, mu_eq, rebound_ratio, steady, equilibrium, sinking_rate_m_s,
+       overlap_ratio_p90, bonds_broken, wall_time_s]
+out: docs/data/dt_compacting.jsonl
