@@ -105,3 +105,24 @@ def test_each_kept_spec_reads_and_keeps_its_runs_in_docs_data(spec):
         rows = scan.read_rows(ROOT / s.out)
         cells = {scan._cell_name("tire", *c) for c in s.tire} | {scan._cell_name("plate", *c) for c in s.plate}
         assert {r["variant"] for r in rows} <= set(s.variants) and {r["cell"] for r in rows} <= cells
+
+
+def test_a_staircase_variant_gives_one_row_per_load_paired_with_the_dead_loads(tmp_path):
+    out = tmp_path / "out.jsonl"
+    path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out), plate=[[0.1, 2000], [0.1, 1000]],
+                      variants={"deadload": {}, "staircase": {"plate_protocol": "staircase"}})
+    spec = scan.read_spec(path)
+    assert spec.protocols == {"deadload": "deadload", "staircase": "staircase"}
+    assert spec.configs["deadload"] == spec.configs["staircase"]  # the protocol is the scan's, not a config key
+    scan.run_scan(spec, echo=lambda m: None)
+    rows = scan.read_rows(out)
+    stair = sorted((r for r in rows if r["variant"] == "staircase"), key=lambda r: r["load_N"])
+    dead = {r["load_N"]: r for r in rows if r["variant"] == "deadload"}
+    assert [r["cell"] for r in stair] == ["plate r=0.1 m 1000 N", "plate r=0.1 m 2000 N"]
+    assert [r["staircase_step"] for r in stair] == [0, 1] and {r["staircase_loads"] for r in stair} == {2}
+    assert stair[0]["sinkage_m"] == dead[1000.0]["sinkage_m"]  # its first step is the 1 kN dead-load run
+    assert stair[0]["sinkage_m"] < stair[1]["sinkage_m"] and all(r["equilibrium"] for r in stair)
+    change = stair[1]["sinkage_m"] / dead[2000.0]["sinkage_m"] - 1
+    assert scan.compare(rows, ["sinkage_m"], "deadload")[3]["sinkage_m"]["change"] == pytest.approx(change)
+    with pytest.raises(scan.SpecError, match="plate_protocol = 'ladder'"):
+        scan.read_spec(write_spec(tmp_path, variants={"a": {"plate_protocol": "ladder"}}))

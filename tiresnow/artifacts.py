@@ -70,7 +70,8 @@ STUDY_COLUMN = "study_config_sha256"
 """The collected tables' provenance column: :func:`study_id` of the study that collected them."""
 
 _KIND_NAMES = {"bed": "bed file", "bed_info": "bed description", "tire_run": "tire run summary",
-               "plate_run": "plate run summary", "shear_run": "shear run summary", "checkpoint": "checkpoint",
+               "plate_run": "plate run summary", "plate_staircase": "plate staircase summary",
+               "shear_run": "shear run summary", "checkpoint": "checkpoint",
                "timeseries": "time series", "table": "table"}
 
 
@@ -341,8 +342,8 @@ def _is_number(v):
 
 
 def _check_keys(p, data, spec: Mapping, name, redo, where=""):
-    """``spec``: key -> 'number' (finite), 'number?' (finite or null), 'int', 'bool', 'str', 'any',
-    or a nested spec (a mapping)."""
+    """``spec``: key -> 'number' (finite), 'number?' (finite or null), 'int', 'bool', 'str', 'list'
+    (of numbers, null for NaN), 'any', or a nested spec (a mapping)."""
     for key, want in spec.items():
         label = f"{where}{key}"
         if key not in data:
@@ -366,6 +367,8 @@ def _check_keys(p, data, spec: Mapping, name, redo, where=""):
             raise ArtifactError(p, f"{label} = {v!r} is not true or false", redo)
         elif want == "str" and not isinstance(v, str):
             raise ArtifactError(p, f"{label} = {v!r} is not text", redo)
+        elif want == "list" and not (isinstance(v, list) and all(x is None or _is_number(x) for x in v)):
+            raise ArtifactError(p, f"{label} = {v!r} is not a list of numbers", redo)
 
 
 SUMMARY_KEYS = {kind: rec.required() for kind, rec in RECORDS.items()}

@@ -16,7 +16,10 @@ A scan spec (YAML; the kept ones are in ``config/scans/``) names what is compare
     wander: {from_m: 0.1, window_m: 0.3, step_m: 0.01}   # optional: each tire run's along-track wander
 
 A variant's ``extends:`` names preset files (relative to the spec) under its overrides, as a config
-file's does. ``wander`` adds to each tire run's row its sinkage's along-track wander over the drive
+file's does; its ``plate_protocol: staircase`` runs its plate cells of one radius as one load
+staircase per bed (:mod:`tiresnow.rigs.staircase`), one row per load with the dead-load cell's name,
+so a staircase variant pairs with a dead-load baseline load by load (``plate_protocol: deadload``,
+the default: one fresh bed per load). ``wander`` adds to each tire run's row its sinkage's along-track wander over the drive
 from ``from_m`` on (:func:`tiresnow.rigs.measure.along_track_wander`: ``wander_mean_m``,
 ``wander_sd_m``, ``wander_residual_sd_m``, ``wander_trend_m``, and for windows ``window_m`` long
 every ``step_m`` the share that passes the run's drift test, ``wander_pass_fraction``).
@@ -62,6 +65,7 @@ PLATE_KEYS = ("sinkage_m", "contact_force_N", "overlap_ratio_p90", "wall_time_s"
 _SPEC_KEYS = {"description", "configfiles", "set", "variants", "baseline", "beds", "tire", "plate", "keys", "out",
               "wander"}
 _WANDER_KEYS = {"from_m", "window_m", "step_m"}
+PROTOCOLS = ("deadload", "staircase")
 
 
 class SpecError(ConfigError):
@@ -83,6 +87,7 @@ class Spec:
     keys: tuple
     out: Path
     wander: dict | None = None
+    protocols: dict = field(default_factory=dict)   # variant -> plate protocol (deadload | staircase)
 
     @property
     def name(self) -> str:
@@ -132,11 +137,16 @@ def read_spec(path) -> Spec:
                         "variants")
     if not isinstance(common, dict):
         raise SpecError(f"scan spec {path}: set must be a mapping of config overrides", "set")
-    configs = {}
+    configs, protocols = {}, {}
     for name, over in variants.items():
         over = copy.deepcopy(over or {})
         if not isinstance(over, dict):
             raise SpecError(f"scan spec {path}: variants.{name} must be a mapping of config overrides", "variants")
+        protocol = over.pop("plate_protocol", "deadload")
+        if protocol not in PROTOCOLS:
+            raise SpecError(f"scan spec {path}: variants.{name}.plate_protocol = {protocol!r}; allowed: "
+                            f"{', '.join(PROTOCOLS)}", "variants")
+        protocols[name] = protocol
         presets = over.pop(EXTENDS, [])
         presets = [presets] if isinstance(presets, str) else presets
         if not isinstance(presets, list) or not all(isinstance(f, str) for f in presets):
@@ -152,7 +162,8 @@ def read_spec(path) -> Spec:
             check_fidelity(cfg)
         except ConfigError as err:
             raise SpecError(f"scan spec {path}: variant {name}: {err}", err.path) from None
-        variants[name] = dict(over, **({EXTENDS: presets} if presets else {}))
+        variants[name] = dict(over, **({EXTENDS: presets} if presets else {}),
+                              **({"plate_protocol": protocol} if protocol != "deadload" else {}))
         configs[name] = cfg
     baseline = raw.get("baseline", next(iter(variants)))
     if baseline not in variants:
@@ -191,7 +202,7 @@ def read_spec(path) -> Spec:
         raise SpecError(f"scan spec {path}: out must be a file name", "out")
     return Spec(path=path, description=str(raw.get("description", "")), variants=variants, configs=configs,
                 baseline=baseline, beds=tuple(beds), tire=tire, plate=plate, keys=tuple(keys), out=Path(out),
-                wander=wander)
+                wander=wander, protocols=protocols)
 
 
 def _cell_name(rig, a, b):
@@ -262,6 +273,51 @@ def units(spec: Spec) -> list[Unit]:
     return todo
 
 
+def _bed(cfg, rig, bed_index, bed_dir):
+    """The unit's bed of ``rig`` (packed, or loaded from ``bed_dir``) and the seconds it took."""
+    from tiresnow.dem.packing import load_bed
+    from tiresnow.rigs import make_plate_bed, make_tire_bed
+    from tiresnow.rigs.base import with_base
+
+    t0 = time.perf_counter()
+    path = Path(bed_dir) / f"{rig}{bed_index}_{_packing_key(cfg, rig)[:16]}.npz" if bed_dir else None
+    if path is not None and path.exists():
+        return with_base(load_bed(path), cfg), time.perf_counter() - t0
+    bed = make_tire_bed(cfg, bed_index) if rig == "tire" else make_plate_bed(cfg, repeat=bed_index)
+    if path is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.stem}.tmp-{os.getpid()}.npz")
+        bed.save(tmp)
+        tmp.replace(path)
+    return bed, time.perf_counter() - t0
+
+
+def _staircase_rows(spec, cfg, variant, bed_index, plates, bed_dir, runs_dir, commit) -> list[dict]:
+    """One load staircase per radius of ``plates`` on the unit's plate bed; one row per load."""
+    from tiresnow.rigs.staircase import run_plate_staircase
+
+    bed, pack_s = _bed(cfg, "plate", bed_index, bed_dir)
+    rows = []
+    for radius in sorted({a for _, a, _ in plates}):
+        loads = sorted(b for _, a, b in plates if a == radius)
+        name = f"staircase r={radius:g} m"
+        keep = (tempfile.TemporaryDirectory() if runs_dir is None else
+                contextlib.nullcontext(Path(runs_dir) / spec.name / variant / f"bed{bed_index}" / name.replace(" ", "_")))
+        with keep as d:
+            s = run_plate_staircase(cfg, bed, radius, loads, d, progress=False)
+        common = {k: v for k, v in s.items() if not isinstance(v, list) and k not in ("equilibrium", "provenance")}
+        for k, load in enumerate(s["loads_N"]):
+            row = dict(common, load_N=load, pressure_Pa=s["pressure_Pa"][k], sinkage_m=s["sinkage_m"][k],
+                       contact_force_N=s["contact_force_N"][k], sinking_rate_m_s=s["sinking_rate_m_s"][k],
+                       rest_time_s=s["rest_time_s"][k], equilibrium=not math.isnan(s["rest_time_s"][k]),
+                       staircase_step=k, staircase_loads=len(loads), staircase_equilibrium=s["equilibrium"],
+                       scan=spec.name, variant=variant, bed=bed_index, cell=_cell_name("plate", radius, load),
+                       overrides=spec.variants[variant], config_hash=config_hash(cfg), commit=commit,
+                       bed_grains=int(len(bed.radii)), bed_pack_wall_s=pack_s)
+            rows.append(row)
+    return rows
+
+
 def _wander(timeseries, summary, w) -> dict:
     """A tire run's along-track wander (the spec's ``wander``) as row fields."""
     import pandas as pd
@@ -286,30 +342,21 @@ def _run_unit(spec_path: str, variant: str, bed_index: int, runs: list, bed_dir:
     ``runs_dir``: keep each run's outputs in ``runs_dir/<scan>/<variant>/bed<k>/<cell>/``."""
     import numba
 
-    from tiresnow.dem.packing import load_bed
-    from tiresnow.rigs import make_plate_bed, make_tire_bed, run_plate_test, run_tire_test
-    from tiresnow.rigs.base import with_base
+    from tiresnow.rigs import run_plate_test, run_tire_test
 
     numba.set_num_threads(1)
     spec = read_spec(spec_path)
     cfg = spec.configs[variant]
     commit = _commit()
     rows, beds = [], {}
+    if spec.protocols.get(variant) == "staircase":
+        plates = [r for r in runs if r[0] == "plate"]
+        runs = [r for r in runs if r[0] != "plate"]
+        if plates:
+            rows += _staircase_rows(spec, cfg, variant, bed_index, plates, bed_dir, runs_dir, commit)
     for rig, a, b in runs:
         if rig not in beds:
-            t0 = time.perf_counter()
-            key = _packing_key(cfg, rig)
-            path = Path(bed_dir) / f"{rig}{bed_index}_{key[:16]}.npz" if bed_dir else None
-            if path is not None and path.exists():
-                bed = with_base(load_bed(path), cfg)
-            else:
-                bed = make_tire_bed(cfg, bed_index) if rig == "tire" else make_plate_bed(cfg, repeat=bed_index)
-                if path is not None:
-                    path.parent.mkdir(parents=True, exist_ok=True)
-                    tmp = path.with_name(f".{path.stem}.tmp-{os.getpid()}.npz")
-                    bed.save(tmp)
-                    tmp.replace(path)
-            beds[rig] = (bed, time.perf_counter() - t0)
+            beds[rig] = _bed(cfg, rig, bed_index, bed_dir)
         bed, pack_s = beds[rig]
         cell = _cell_name(rig, a, b)
         if runs_dir is None:

@@ -21,7 +21,7 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Field", "Record", "RECORDS", "TIRE_RUN", "PLATE_RUN", "SHEAR_RUN", "record", "std_name", "markdown",
+__all__ = ["Field", "Record", "RECORDS", "TIRE_RUN", "PLATE_RUN", "PLATE_STAIRCASE", "SHEAR_RUN", "record", "std_name", "markdown",
            "write_docs", "BEGIN", "END"]
 
 TYPES = ("number", "number?", "int", "bool", "str", "list", "object")
@@ -206,6 +206,40 @@ PLATE_RUN = Record("plate_run", "A plate run (`plate/<bed>/radius<r>m_load<F>N/s
     PROVENANCE,
 ))
 
+PLATE_STAIRCASE = Record("plate_staircase", "A plate load staircase (`tiresnow.rigs.staircase`: one run per bed "
+                         "and radius through the loads; lists in load order)", (
+    _f("radius_m", "number", "m", "plate radius", True),
+    _f("loads_N", "list", "N", "the staircase's loads, rising", True),
+    _f("pressure_Pa", "list", "Pa", "each load / plate area"),
+    _f("sinkage_m", "list", "m", "each step's sinkage at rest, from where the plate first touched the bed "
+       "(NaN: the step was not run)", True),
+    _f("contact_force_N", "list", "N", "each step's mean contact force over its rest window"),
+    _f("sinking_rate_m_s", "list", "m/s", "the plate's speed over each step's last rest window"),
+    _f("rest_time_s", "list", "s", "how long each step took to come to rest from its ramp's start (NaN: not at rest)"),
+    _f("step_start_s", "list", "s", "when each step's ramp began"),
+    _f("steps_at_rest", "int", "", "steps that came to rest (the staircase ends at the first that does not)", True),
+    _f("equilibrium", "bool", "", "every step came to rest", True),
+    _f("bed_depth_m", "number", "m", "the bed's depth", True),
+    _f("deep_bed", "bool", "", "the run is on the deep control bed", True),
+    *_RUN,
+    _f("surface_m", "number", "m", "the bed's surface under the plate: the highest grain top there"),
+    _f("surface_mean_m", "number", "m", "the bed's mean surface height"),
+    _f("zero_offset_m", "number", "m", "`surface_m` - `surface_mean_m`"),
+    *_OVERLAP,
+    _f("density_before_kg_m3", "number?", "kg/m^3", "bulk density of the column under the plate before loading"),
+    _f("density_under_plate_kg_m3", "number?", "kg/m^3", "the same at the end, under the top load"),
+    _f("column_mass_retained", "number?", "-", "share of the column's mass still under the plate"),
+    *_BASE,
+    _f("unload_load_N", "number?", "N", "the load the unload step lowers to from the top load (NaN: not run)"),
+    _f("unload_sinkage_m", "number?", "m", "sinkage at rest after unloading"),
+    _f("unload_contact_force_N", "number?", "N", "contact force at rest after unloading"),
+    _f("unload_equilibrium", "bool", "", "the unloaded plate came to rest"),
+    _f("unloading_modulus_Pa_m", "number?", "Pa/m", "Wong's unloading modulus k_u at the top load"),
+    _f("unload_rebound_m", "number?", "m", "the rebound on unloading"),
+    *_SLEEP,
+    PROVENANCE,
+))
+
 SHEAR_RUN = Record("shear_run", "A shear-box run (`shear/sigma<s>Pa/summary.json`)", (
     _f("normal_stress_nominal_Pa", "number", "Pa", "the lid's load / box area", True),
     _f("peak_shear_stress_Pa", "number", "Pa", "the largest shear stress over the shear phase"),
@@ -231,7 +265,7 @@ SHEAR_RUN = Record("shear_run", "A shear-box run (`shear/sigma<s>Pa/summary.json
     PROVENANCE,
 ))
 
-RECORDS = {r.kind: r for r in (TIRE_RUN, PLATE_RUN, SHEAR_RUN)}
+RECORDS = {r.kind: r for r in (TIRE_RUN, PLATE_RUN, PLATE_STAIRCASE, SHEAR_RUN)}
 
 
 def record(kind: str, values: dict) -> dict:

@@ -1,9 +1,8 @@
-description: "The time step on the compacting snow (compacting_stiff): dem.dt_fraction 0.12 (its value) against larger fractions, the same beds"
+description: "The time step on the compacting snow (compacting_stiff): dem.dt_fraction 0.12 (its value) against twice that, the same beds"
 configfiles: [../snow/compacting_stiff.yaml]
 set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}   # a smaller plate bed: the step's effect, not Bekker's
 variants:
   dt0.12: {}
-  dt0.18: {dem: {dt_fraction: 0.18}}
   dt0.24: {dem: {dt_fraction: 0.24}}
 beds: 3
 tire: [[3000, 0.05], [5000, 0.15]]

@@ -60,8 +60,11 @@ def write_json(path, data: dict):
 
 
 def _nan_to_none(data):
-    """Strict JSON: NaN/inf floats become null."""
-    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in data.items()}
+    """Strict JSON: NaN/inf floats become null (in lists of numbers too)."""
+    def plain(v):
+        return None if isinstance(v, float) and not math.isfinite(v) else v
+
+    return {k: [plain(x) for x in v] if isinstance(v, list) else plain(v) for k, v in data.items()}
 
 
 def _plain(x):

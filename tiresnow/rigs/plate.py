@@ -111,6 +111,22 @@ def plate_zero(bed, centre_xy, radius_m):
     return z if math.isfinite(z) else bed.surface_height
 
 
+def rest(sim, probe, p, every, hold, load_N, not_before_s, until_s) -> bool:
+    """Run the plate until it is at rest under ``load_N`` (the criteria of the module doc, checked
+    every ``hold`` samples from ``not_before_s`` on), or until ``until_s``; whether it came to rest."""
+    while sim.time < until_s - 1e-12:
+        sim.run_steps(every * hold)
+        cols = probe.columns()
+        if sim.time < not_before_s or len(cols["time_s"]) < hold:
+            continue
+        z = cols["depth_m"][-hold:]
+        f = cols["contact_force_N"][-hold:]
+        rate = abs(z[-1] - z[0]) / (cols["time_s"][-1] - cols["time_s"][-hold])
+        if rate < p["equilibrium_speed_m_s"] and abs(f.mean() - load_N) / load_N < p["equilibrium_force_tolerance"]:
+            return True
+    return False
+
+
 def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric=None):
     """Run one plate test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
     ``out_dir`` (atomically) and return the summary dict (SI; keys listed in the module docs)."""
@@ -147,18 +163,7 @@ def _plate_run(cfg, bed, radius_m, load_N, out_dir, progress, symmetric):
                                 label=f"plate r={radius_m:g} m F={load_N:g} N" if progress else None)
 
     hold = max(1, int(round(p["equilibrium_hold_s"] / (every * sim.dt))))
-    equilibrium = False
-    while sim.time < p["max_time_s"] - 1e-12:
-        sim.run_steps(every * hold)
-        cols = probe.columns()
-        if sim.time < p["load_ramp_s"] or len(cols["time_s"]) < hold:
-            continue
-        z = cols["depth_m"][-hold:]
-        f = cols["contact_force_N"][-hold:]
-        rate = abs(z[-1] - z[0]) / (cols["time_s"][-1] - cols["time_s"][-hold])
-        if rate < p["equilibrium_speed_m_s"] and abs(f.mean() - load_N) / load_N < p["equilibrium_force_tolerance"]:
-            equilibrium = True
-            break
+    equilibrium = rest(sim, probe, p, every, hold, load_N, p["load_ramp_s"], p["max_time_s"])
     cols = probe.columns()
     window = slice(-hold, None)
     sinkage = float(np.mean(cols["depth_m"][window]))

@@ -1,0 +1,10 @@
+description: "One plate run per bed and radius (a load staircase) against a fresh bed per load, on the compacting snow (compacting_stiff), across its crushing threshold"
+configfiles: [../snow/compacting_stiff.yaml]
+set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}   # the protocols compared on one bed size
+variants:
+  deadload: {}
+  staircase: {plate_protocol: staircase}
+beds: 3
+plate: [[0.1, 1000], [0.1, 3000], [0.1, 5000]]
+keys: [sinkage_m, contact_force_N, equilibrium, rest_time_s, sinking_rate_m_s, bonds_broken, wall_time_s]
+out: docs/data/staircase_compacting.jsonl

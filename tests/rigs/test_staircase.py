@@ -1,0 +1,58 @@
+"""The plate's load staircase (tiresnow.rigs.staircase): a one-step staircase is the dead-load run to
+the bit (the same ramp, rest criterion and unload step); the steps' sinkage rises with the load; a
+step that cannot come to rest ends the staircase, reported as not at rest, the steps above it not run."""
+
+import math
+from pathlib import Path
+
+import pytest
+
+from tiresnow.checks import load_config
+from tiresnow.rigs import make_plate_bed, run_plate_test
+from tiresnow.rigs.staircase import run_plate_staircase
+
+SMOKE = Path(__file__).resolve().parents[2] / "config" / "test" / "smoke.yaml"
+
+
+@pytest.fixture(scope="module")
+def setup():
+    cfg = load_config(SMOKE, overrides={"recording": {"enabled": False}})
+    return cfg, make_plate_bed(cfg)
+
+
+def test_a_one_step_staircase_is_the_dead_load_run(setup, tmp_path):
+    cfg, bed = setup
+    dead = run_plate_test(cfg, bed, 0.1, 2000.0, tmp_path / "dead", progress=False)
+    stair = run_plate_staircase(cfg, bed, 0.1, [2000.0], tmp_path / "stair", progress=False)
+    assert stair["loads_N"] == [2000.0] and stair["steps_at_rest"] == 1 and stair["equilibrium"] is dead["equilibrium"]
+    assert stair["sinkage_m"] == [dead["sinkage_m"]] and stair["contact_force_N"] == [dead["contact_force_N"]]
+    assert stair["unloading_modulus_Pa_m"] == dead["unloading_modulus_Pa_m"]
+    assert (tmp_path / "stair" / "timeseries.csv").read_bytes() == (tmp_path / "dead" / "timeseries.csv").read_bytes()
+
+
+def test_the_steps_rise_with_the_load_and_follow_each_other(setup, tmp_path):
+    cfg, bed = setup
+    s = run_plate_staircase(cfg, bed, 0.1, [2000.0, 1000.0], tmp_path, progress=False)  # sorted: 1 then 2 kN
+    assert s["loads_N"] == [1000.0, 2000.0] and s["steps_at_rest"] == 2 and s["equilibrium"]
+    assert 0 < s["sinkage_m"][0] < s["sinkage_m"][1]
+    for k, load in enumerate(s["loads_N"]):  # each step at rest under its own load, by the rig's criteria
+        assert abs(s["contact_force_N"][k] - load) / load < cfg["plate_test"]["equilibrium_force_tolerance"]
+        assert abs(s["sinking_rate_m_s"][k]) < cfg["plate_test"]["equilibrium_speed_m_s"]
+    assert s["step_start_s"][0] == 0.0 and s["step_start_s"][1] >= s["rest_time_s"][0]
+    assert s["sim_time_s"] > s["step_start_s"][1] + s["rest_time_s"][1]  # then the unload step
+    assert math.isfinite(s["unloading_modulus_Pa_m"])
+
+
+def test_a_step_that_cannot_rest_ends_the_staircase(setup, tmp_path):
+    cfg, bed = setup
+    short = {**cfg, "plate_test": {**cfg["plate_test"], "max_time_s": cfg["plate_test"]["load_ramp_s"] + 0.01}}
+    s = run_plate_staircase(short, bed, 0.1, [1000.0, 2000.0], tmp_path, progress=False)
+    assert s["steps_at_rest"] == 0 and s["equilibrium"] is False
+    assert math.isfinite(s["sinkage_m"][0]) and math.isnan(s["rest_time_s"][0])  # its last window, not at rest
+    assert math.isnan(s["sinkage_m"][1]) and math.isnan(s["unloading_modulus_Pa_m"])
+
+
+def test_loads_must_be_distinct(setup, tmp_path):
+    cfg, bed = setup
+    with pytest.raises(ValueError, match="distinct"):
+        run_plate_staircase(cfg, bed, 0.1, [1000.0, 1000.0], tmp_path)
