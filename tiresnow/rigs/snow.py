@@ -14,11 +14,12 @@ Fidelity floors (coarse-graining may not go below them; :func:`check_fidelity`):
 from __future__ import annotations
 
 import math
+
 from tiresnow.dem.packing import Bed, pack_bed
 from tiresnow.terramechanics import parse_tire_size
 
 from .base import with_base
-from .snowspec import RUBBER, SNOW, STEEL, SYMMETRY, SnowSpec, snow_spec
+from .snowspec import RUBBER, SNOW, STEEL, SnowSpec, snow_spec
 
 PLATE_DIAMETERS = 10.0
 DEPTH_DIAMETERS = 6.0
