@@ -304,7 +304,10 @@ def _staircase_rows(spec, cfg, variant, bed_index, plates, bed_dir, runs_dir, co
         keep = (tempfile.TemporaryDirectory() if runs_dir is None else
                 contextlib.nullcontext(Path(runs_dir) / spec.name / variant / f"bed{bed_index}" / name.replace(" ", "_")))
         with keep as d:
-            s = run_plate_staircase(cfg, bed, radius, loads, d, progress=False)
+            try:
+                s = run_plate_staircase(cfg, bed, radius, loads, d, progress=False)
+            except ValueError as err:
+                raise SpecError(f"scan {spec.name}: variant {variant}, bed {bed_index}, {name}: {err}") from None
         common = {k: v for k, v in s.items() if not isinstance(v, list) and k not in ("equilibrium", "provenance")}
         for k, load in enumerate(s["loads_N"]):
             row = dict(common, load_N=load, pressure_Pa=s["pressure_Pa"][k], sinkage_m=s["sinkage_m"][k],
@@ -364,12 +367,15 @@ def _run_unit(spec_path: str, variant: str, bed_index: int, runs: list, bed_dir:
         else:
             keep = contextlib.nullcontext(Path(runs_dir) / spec.name / variant / f"bed{bed_index}" / cell.replace(" ", "_"))
         with keep as d:
-            if rig == "tire":
-                s = run_tire_test(cfg, bed, a, b, bed_index, d, progress=False)
-                if spec.wander:
-                    s = dict(s, **_wander(Path(d) / "timeseries.csv", s, spec.wander))
-            else:
-                s = run_plate_test(cfg, bed, a, b, d, progress=False)
+            try:
+                if rig == "tire":
+                    s = run_tire_test(cfg, bed, a, b, bed_index, d, progress=False)
+                    if spec.wander:
+                        s = dict(s, **_wander(Path(d) / "timeseries.csv", s, spec.wander))
+                else:
+                    s = run_plate_test(cfg, bed, a, b, d, progress=False)
+            except ValueError as err:  # refused by the rig or the engine (e.g. a time step above its limit)
+                raise SpecError(f"scan {spec.name}: variant {variant}, bed {bed_index}, {cell}: {err}") from None
         row = dict(s, scan=spec.name, variant=variant, bed=bed_index, cell=cell,
                    overrides=spec.variants[variant], config_hash=config_hash(cfg), commit=commit,
                    bed_grains=int(len(bed.radii)), bed_pack_wall_s=pack_s)
@@ -401,25 +407,35 @@ def run_scan(spec: Spec, jobs: int = 1, bed_dir=None, echo=print, runs_dir=None)
                 fh.write(json.dumps(row, default=float) + "\n")
                 echo(_line(row, spec.keys))
 
+    errors = []   # a unit refused: the others run on and keep their rows; the first refusal is raised at the end
     if jobs <= 1:
         for a in args:
-            keep(_run_unit(*a))
-        return n
-    import concurrent.futures
-    import multiprocessing
+            try:
+                keep(_run_unit(*a))
+            except SpecError as err:
+                errors.append(err)
+    else:
+        import concurrent.futures
+        import multiprocessing
 
-    ctx = multiprocessing.get_context("spawn")
-    env = os.environ.get("NUMBA_NUM_THREADS")
-    os.environ["NUMBA_NUM_THREADS"] = "1"  # each worker one thread: jobs processes on jobs cores
-    try:
-        with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
-            for fut in concurrent.futures.as_completed([pool.submit(_run_unit, *a) for a in args]):
-                keep(fut.result())
-    finally:
-        if env is None:
-            os.environ.pop("NUMBA_NUM_THREADS", None)
-        else:
-            os.environ["NUMBA_NUM_THREADS"] = env
+        ctx = multiprocessing.get_context("spawn")
+        env = os.environ.get("NUMBA_NUM_THREADS")
+        os.environ["NUMBA_NUM_THREADS"] = "1"  # each worker one thread: jobs processes on jobs cores
+        try:
+            with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+                for fut in concurrent.futures.as_completed([pool.submit(_run_unit, *a) for a in args]):
+                    try:
+                        keep(fut.result())
+                    except SpecError as err:
+                        errors.append(err)
+        finally:
+            if env is None:
+                os.environ.pop("NUMBA_NUM_THREADS", None)
+            else:
+                os.environ["NUMBA_NUM_THREADS"] = env
+    if errors:
+        more = f" (and {len(errors) - 1} more unit(s) refused)" if len(errors) > 1 else ""
+        raise SpecError(f"{errors[0]}{more}; the other runs are kept in {spec.out}")
     return n
 
 

@@ -1,8 +1,8 @@
-description: "The time step on the default snow: dem.dt_fraction 0.12 (its value) against twice that, the same beds"
+description: "The time step on the default snow: dem.dt_fraction 0.12 (its value) against 0.135, near the engine's stable limit, the same beds"
 set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}   # a smaller plate bed: the step's effect, not Bekker's
 variants:
   dt0.12: {}
-  dt0.24: {dem: {dt_fraction: 0.24}}
+  dt0.135: {dem: {dt_fraction: 0.135}}   # the engine's limit with room for sintered necks: 0.140 T_R
 beds: 3
 tire: [[3000, 0.05], [5000, 0.15]]
 plate: [[0.1, 5000]]
