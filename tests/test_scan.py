@@ -126,3 +126,14 @@ def test_a_staircase_variant_gives_one_row_per_load_paired_with_the_dead_loads(t
     assert scan.compare(rows, ["sinkage_m"], "deadload")[3]["sinkage_m"]["change"] == pytest.approx(change)
     with pytest.raises(scan.SpecError, match="plate_protocol = 'ladder'"):
         scan.read_spec(write_spec(tmp_path, variants={"a": {"plate_protocol": "ladder"}}))
+
+
+def test_a_run_the_engine_refuses_ends_the_scan_in_one_line_and_the_other_runs_are_kept(tmp_path, capsys):
+    out = tmp_path / "out.jsonl"
+    path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out),
+                      variants={"ok": {}, "too_long_a_step": {"dem": {"dt_fraction": 0.9}}})
+    assert cli.main(["scan", str(path), "--bed-dir", str(tmp_path / "beds")]) == 2
+    err = capsys.readouterr().err.splitlines()[-1]  # after the scan's progress lines: the refusal, one line
+    assert err.startswith("tiresnow: error: scan spec: variant too_long_a_step, bed 0, plate r=0.1 m 1000 N: ")
+    assert "exceeds the stable limit" in err and "the other runs are kept" in err
+    assert [r["variant"] for r in scan.read_rows(out)] == ["ok"]
