@@ -74,6 +74,14 @@ def test_the_paired_change_and_its_standard_error_are_those_of_the_bed_by_bed_ra
     assert "| c | var | 0,1,2,3 |" in text and "+20.0 ± 5.774 %" in text
 
 
+def test_a_quantity_a_run_lacks_is_left_out_of_the_mean_and_the_pairing():
+    rows = [_row("ref", 0, 1.0), _row("ref", 1, float("nan")), _row("var", 0, 1.1), _row("var", 1, 2.0)]
+    ref, var = scan.compare(rows, ["sinkage_m"], "ref")
+    assert ref["sinkage_m"]["n"] == 1 and ref["sinkage_m"]["mean"] == 1.0
+    assert var["sinkage_m"]["n"] == 2 and var["sinkage_m"]["paired"] == 1
+    assert var["sinkage_m"]["change"] == pytest.approx(0.1)
+
+
 def test_a_scan_runs_each_variant_on_the_same_grains_and_resumes_without_rerunning(tmp_path, capsys):
     out = tmp_path / "out.jsonl"
     path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out),

@@ -448,7 +448,8 @@ def _stats(values):
 
 def compare(rows, keys, baseline) -> list[dict]:
     """Per cell and variant, each key's mean and SD over beds and its change against ``baseline``
-    paired by bed: the mean of the beds' relative changes and its standard error (SD / sqrt(n))."""
+    paired by bed: the mean of the beds' relative changes and its standard error (SD / sqrt(n)).
+    A run's NaN (a quantity it lacks) is left out of both, and ``n`` / ``paired`` count what is left."""
     by = {}
     for r in rows:
         by.setdefault((r["cell"], r["variant"]), {})[r["bed"]] = r
@@ -456,15 +457,18 @@ def compare(rows, keys, baseline) -> list[dict]:
     for (cell, variant), beds in sorted(by.items(), key=lambda kv: (kv[0][0], kv[0][1] != baseline, kv[0][1])):
         ref = by.get((cell, baseline), {})
         entry = {"cell": cell, "variant": variant, "beds": sorted(beds)}
+        def finite(row):  # a number the run has (NaN: the run lacks it, e.g. no valid lambda window)
+            v = row.get(k)
+            return isinstance(v, (int, float)) and math.isfinite(v)
+
         for k in keys:
-            vals = [beds[b][k] for b in sorted(beds) if isinstance(beds[b].get(k), (int, float))]
+            vals = [beds[b][k] for b in sorted(beds) if finite(beds[b])]
             if not vals:
                 continue
             n, mean, sd = _stats([float(v) for v in vals])
             entry[k] = {"n": n, "mean": mean, "sd": sd}
-            pairs = [(float(beds[b][k]), float(ref[b][k])) for b in sorted(beds) if b in ref
-                     and isinstance(ref[b].get(k), (int, float)) and isinstance(beds[b].get(k), (int, float))
-                     and ref[b][k] != 0]
+            pairs = [(float(beds[b][k]), float(ref[b][k])) for b in sorted(beds)
+                     if b in ref and finite(beds[b]) and finite(ref[b]) and ref[b][k] != 0]
             if variant != baseline and pairs:
                 n2, d, sd2 = _stats([v / r0 - 1.0 for v, r0 in pairs])
                 entry[k].update(change=d, change_se=sd2 / math.sqrt(n2) if n2 > 1 else float("nan"), paired=n2)
