@@ -132,6 +132,14 @@ def test_a_staircase_variant_gives_one_row_per_load_paired_with_the_dead_loads(t
     assert stair[0]["sinkage_m"] < stair[1]["sinkage_m"] and all(r["equilibrium"] for r in stair)
     change = stair[1]["sinkage_m"] / dead[2000.0]["sinkage_m"] - 1
     assert scan.compare(rows, ["sinkage_m"], "deadload")[3]["sinkage_m"]["change"] == pytest.approx(change)
+    # a lost row is run again through the whole staircase (not a staircase of the missing load alone)
+    kept = [line for line in out.read_text().splitlines() if not ('"staircase"' in line and '"load_N": 1000.0' in line)]
+    out.write_text("\n".join(kept) + "\n")
+    assert [u.runs for u in scan.units(spec)] == [[("plate", 0.1, 1000.0)]]
+    scan.run_scan(spec, echo=lambda m: None)
+    again = [r for r in scan.read_rows(out) if r["variant"] == "staircase"]
+    assert len(again) == 2 and next(r for r in again if r["load_N"] == 1000.0)["sinkage_m"] == stair[0]["sinkage_m"]
+    assert {r["staircase_loads"] for r in again} == {2}
     with pytest.raises(scan.SpecError, match="plate_protocol = 'ladder'"):
         scan.read_spec(write_spec(tmp_path, variants={"a": {"plate_protocol": "ladder"}}))
 

@@ -293,13 +293,16 @@ def _bed(cfg, rig, bed_index, bed_dir):
 
 
 def _staircase_rows(spec, cfg, variant, bed_index, plates, bed_dir, runs_dir, commit) -> list[dict]:
-    """One load staircase per radius of ``plates`` on the unit's plate bed; one row per load."""
+    """One load staircase per radius of ``plates`` on the unit's plate bed, through every load the
+    spec has at that radius (a staircase through a subset would be another protocol); one row per
+    load of ``plates`` (the ones still missing)."""
     from tiresnow.rigs.staircase import run_plate_staircase
 
     bed, pack_s = _bed(cfg, "plate", bed_index, bed_dir)
     rows = []
+    wanted = {(a, b) for _, a, b in plates}
     for radius in sorted({a for _, a, _ in plates}):
-        loads = sorted(b for _, a, b in plates if a == radius)
+        loads = sorted(b for a, b in spec.plate if a == radius)
         name = f"staircase r={radius:g} m"
         keep = (tempfile.TemporaryDirectory() if runs_dir is None else
                 contextlib.nullcontext(Path(runs_dir) / spec.name / variant / f"bed{bed_index}" / name.replace(" ", "_")))
@@ -310,6 +313,8 @@ def _staircase_rows(spec, cfg, variant, bed_index, plates, bed_dir, runs_dir, co
                 raise SpecError(f"scan {spec.name}: variant {variant}, bed {bed_index}, {name}: {err}") from None
         common = {k: v for k, v in s.items() if not isinstance(v, list) and k not in ("equilibrium", "provenance")}
         for k, load in enumerate(s["loads_N"]):
+            if (radius, load) not in wanted:
+                continue
             row = dict(common, load_N=load, pressure_Pa=s["pressure_Pa"][k], sinkage_m=s["sinkage_m"][k],
                        contact_force_N=s["contact_force_N"][k], sinking_rate_m_s=s["sinking_rate_m_s"][k],
                        rest_time_s=s["rest_time_s"][k], equilibrium=not math.isnan(s["rest_time_s"][k]),
