@@ -4,6 +4,7 @@ set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}   # the protocols compa
 variants:
   deadload: {}
   staircase: {plate_protocol: staircase}
+  staircase_fast: {plate_protocol: staircase, plate_test: {load_ramp_s: 0.05}}   # each step ramped on in 0.05 s
 beds: 3
 plate: [[0.1, 1000], [0.1, 3000], [0.1, 5000]]
 keys: [sinkage_m, contact_force_N, equilibrium, rest_time_s, sinking_rate_m_s, bonds_broken, wall_time_s]
