@@ -13,6 +13,7 @@ from tiresnow import cli, scan
 
 ROOT = Path(__file__).resolve().parent.parent
 SMOKE = ROOT / "config" / "test" / "smoke.yaml"
+QUICK = {"recording": {"enabled": False}, "plate_test": {"unload": {"enabled": False}}}  # what these tests do not read
 
 
 def write_spec(tmp_path, **keys):
@@ -84,7 +85,7 @@ def test_a_quantity_a_run_lacks_is_left_out_of_the_mean_and_the_pairing():
 
 def test_a_scan_runs_each_variant_on_the_same_grains_and_resumes_without_rerunning(tmp_path, capsys):
     out = tmp_path / "out.jsonl"
-    path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out),
+    path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out), set=QUICK,
                       variants={"frozen": {}, "frictional": {"snow": {"base": {"kind": "frictional"}}}})
     spec = scan.read_spec(path)
     assert [u.variant for u in scan.units(spec)] == ["frozen", "frictional"]
@@ -118,11 +119,11 @@ def test_each_kept_spec_reads_and_keeps_its_runs_in_docs_data(spec):
 def test_a_staircase_variant_gives_one_row_per_load_paired_with_the_dead_loads(tmp_path):
     out = tmp_path / "out.jsonl"
     path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out), plate=[[0.1, 2000], [0.1, 1000]],
-                      variants={"deadload": {}, "staircase": {"plate_protocol": "staircase"}})
+                      set=QUICK, variants={"deadload": {}, "staircase": {"plate_protocol": "staircase"}})
     spec = scan.read_spec(path)
     assert spec.protocols == {"deadload": "deadload", "staircase": "staircase"}
     assert spec.configs["deadload"] == spec.configs["staircase"]  # the protocol is the scan's, not a config key
-    scan.run_scan(spec, echo=lambda m: None)
+    scan.run_scan(spec, echo=lambda m: None, bed_dir=tmp_path / "beds")
     rows = scan.read_rows(out)
     stair = sorted((r for r in rows if r["variant"] == "staircase"), key=lambda r: r["load_N"])
     dead = {r["load_N"]: r for r in rows if r["variant"] == "deadload"}
@@ -136,7 +137,7 @@ def test_a_staircase_variant_gives_one_row_per_load_paired_with_the_dead_loads(t
     kept = [line for line in out.read_text().splitlines() if not ('"staircase"' in line and '"load_N": 1000.0' in line)]
     out.write_text("\n".join(kept) + "\n")
     assert [u.runs for u in scan.units(spec)] == [[("plate", 0.1, 1000.0)]]
-    scan.run_scan(spec, echo=lambda m: None)
+    scan.run_scan(spec, echo=lambda m: None, bed_dir=tmp_path / "beds")
     again = [r for r in scan.read_rows(out) if r["variant"] == "staircase"]
     assert len(again) == 2 and next(r for r in again if r["load_N"] == 1000.0)["sinkage_m"] == stair[0]["sinkage_m"]
     assert {r["staircase_loads"] for r in again} == {2}
@@ -146,7 +147,7 @@ def test_a_staircase_variant_gives_one_row_per_load_paired_with_the_dead_loads(t
 
 def test_a_run_the_engine_refuses_ends_the_scan_in_one_line_and_the_other_runs_are_kept(tmp_path, capsys):
     out = tmp_path / "out.jsonl"
-    path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out),
+    path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out), set=QUICK,
                       variants={"ok": {}, "too_long_a_step": {"dem": {"dt_fraction": 0.9}}})
     assert cli.main(["scan", str(path), "--bed-dir", str(tmp_path / "beds")]) == 2
     err = capsys.readouterr().err.splitlines()[-1]  # after the scan's progress lines: the refusal, one line

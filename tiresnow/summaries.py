@@ -176,6 +176,25 @@ TIRE_RUN = Record("tire_run", "A tire run (`tire/load<F>N_slip<s>_rep<k>/summary
     PROVENANCE,
 ))
 
+_PLATE_SURFACE = (
+    _f("surface_m", "number", "m", "the bed's surface under the plate: the highest grain top there"),
+    _f("surface_mean_m", "number", "m", "the bed's mean surface height"),
+    _f("zero_offset_m", "number", "m", "`surface_m` - `surface_mean_m`"),
+)
+_PLATE_END = (  # the loaded state at the end (a staircase's: under its top load), then the unload step from it
+    _f("density_before_kg_m3", "number?", "kg/m^3", "bulk density of the column under the plate before loading"),
+    _f("density_under_plate_kg_m3", "number?", "kg/m^3", "the same at rest under the (top) load"),
+    _f("column_mass_retained", "number?", "-", "share of the column's mass still under the plate"),
+    *_BASE,
+    _f("unload_load_N", "number?", "N", "the load the unload step lowers to (NaN: the step did not run)"),
+    _f("unload_sinkage_m", "number?", "m", "sinkage at rest after unloading"),
+    _f("unload_contact_force_N", "number?", "N", "contact force at rest after unloading"),
+    _f("unload_equilibrium", "bool", "", "the unloaded plate came to rest"),
+    _f("unloading_modulus_Pa_m", "number?", "Pa/m", "Wong's unloading modulus k_u, the pressure drop per "
+       "rebound, from the (top) load"),
+    _f("unload_rebound_m", "number?", "m", "the rebound on unloading"),
+)
+
 PLATE_RUN = Record("plate_run", "A plate run (`plate/<bed>/radius<r>m_load<F>N/summary.json`)", (
     _f("radius_m", "number", "m", "plate radius", True),
     _f("load_N", "number", "N", "dead load", True),
@@ -186,22 +205,10 @@ PLATE_RUN = Record("plate_run", "A plate run (`plate/<bed>/radius<r>m_load<F>N/s
     _f("bed_depth_m", "number", "m", "the bed's depth", True),
     _f("deep_bed", "bool", "", "the run is on the deep control bed", True),
     *_RUN,
-    _f("surface_m", "number", "m", "the bed's surface under the plate: the highest grain top there"),
-    _f("surface_mean_m", "number", "m", "the bed's mean surface height"),
-    _f("zero_offset_m", "number", "m", "`surface_m` - `surface_mean_m`"),
+    *_PLATE_SURFACE,
     _f("sinking_rate_m_s", "number", "m/s", "the plate's speed over the last rest window"),
     *_OVERLAP,
-    _f("density_before_kg_m3", "number?", "kg/m^3", "bulk density of the column under the plate before loading"),
-    _f("density_under_plate_kg_m3", "number?", "kg/m^3", "the same at rest under the load"),
-    _f("column_mass_retained", "number?", "-", "share of the column's mass still under the plate"),
-    *_BASE,
-    _f("unload_load_N", "number?", "N", "the load the unload step lowers to (NaN: the step did not run)"),
-    _f("unload_sinkage_m", "number?", "m", "sinkage at rest after unloading"),
-    _f("unload_contact_force_N", "number?", "N", "contact force at rest after unloading"),
-    _f("unload_equilibrium", "bool", "", "the unloaded plate came to rest"),
-    _f("unloading_modulus_Pa_m", "number?", "Pa/m", "Wong's unloading modulus k_u, the pressure drop per "
-       "rebound"),
-    _f("unload_rebound_m", "number?", "m", "the rebound on unloading"),
+    *_PLATE_END,
     *_SLEEP,
     PROVENANCE,
 ))
@@ -222,20 +229,9 @@ PLATE_STAIRCASE = Record("plate_staircase", "A plate load staircase (`tiresnow.r
     _f("bed_depth_m", "number", "m", "the bed's depth", True),
     _f("deep_bed", "bool", "", "the run is on the deep control bed", True),
     *_RUN,
-    _f("surface_m", "number", "m", "the bed's surface under the plate: the highest grain top there"),
-    _f("surface_mean_m", "number", "m", "the bed's mean surface height"),
-    _f("zero_offset_m", "number", "m", "`surface_m` - `surface_mean_m`"),
+    *_PLATE_SURFACE,
     *_OVERLAP,
-    _f("density_before_kg_m3", "number?", "kg/m^3", "bulk density of the column under the plate before loading"),
-    _f("density_under_plate_kg_m3", "number?", "kg/m^3", "the same at the end, under the top load"),
-    _f("column_mass_retained", "number?", "-", "share of the column's mass still under the plate"),
-    *_BASE,
-    _f("unload_load_N", "number?", "N", "the load the unload step lowers to from the top load (NaN: not run)"),
-    _f("unload_sinkage_m", "number?", "m", "sinkage at rest after unloading"),
-    _f("unload_contact_force_N", "number?", "N", "contact force at rest after unloading"),
-    _f("unload_equilibrium", "bool", "", "the unloaded plate came to rest"),
-    _f("unloading_modulus_Pa_m", "number?", "Pa/m", "Wong's unloading modulus k_u at the top load"),
-    _f("unload_rebound_m", "number?", "m", "the rebound on unloading"),
+    *_PLATE_END,
     *_SLEEP,
     PROVENANCE,
 ))

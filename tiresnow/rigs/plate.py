@@ -127,6 +127,21 @@ def rest(sim, probe, p, every, hold, load_N, not_before_s, until_s) -> bool:
     return False
 
 
+def end_state(sim, cfg, plate, centre, radius_m, half_t, footprint, rho_before, mass_before) -> dict:
+    """The summary's keys of the plate's loaded state: the overlaps of the contacts under it, the
+    column's densification and the base's state."""
+    c = sim.body(plate).position
+    under = np.hypot(sim.positions[:, 0] - c[0], sim.positions[:, 1] - c[1]) < radius_m
+    out = dict(overlap_summary(sim.positions, sim.radii, under))
+    rho = plate_density(sim.positions, sim.masses, centre, radius_m, c[2] - half_t, area=footprint)
+    out.update({"density_before_kg_m3": rho_before, "density_under_plate_kg_m3": rho,
+                "column_mass_retained": float(rho * footprint * (c[2] - half_t) / mass_before)})
+    base = Base.of(sim, snow_spec(cfg))
+    out.update({"base": base.kind, "base_fixed_spheres": int(len(base.fixed)), "base_bonds": int(len(base.bonds)),
+                "base_bonds_broken": base.broken(sim)})
+    return out
+
+
 def run_plate_test(cfg, bed, radius_m, load_N, out_dir, progress=True, symmetric=None):
     """Run one plate test; write ``timeseries.csv``, ``summary.json``, ``recording.rrd`` into
     ``out_dir`` (atomically) and return the summary dict (SI; keys listed in the module docs)."""
@@ -180,15 +195,7 @@ def _plate_run(cfg, bed, radius_m, load_N, out_dir, progress, symmetric):
         "sinking_rate_m_s": float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
                                   max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12)),
     }
-    c = sim.body(plate).position
-    under = np.hypot(sim.positions[:, 0] - c[0], sim.positions[:, 1] - c[1]) < radius_m
-    summary.update(overlap_summary(sim.positions, sim.radii, under))
-    rho = plate_density(sim.positions, sim.masses, centre, radius_m, c[2] - half_t, area=footprint)
-    summary.update({"density_before_kg_m3": rho_before, "density_under_plate_kg_m3": rho,
-                    "column_mass_retained": float(rho * footprint * (c[2] - half_t) / mass_before)})
-    base = Base.of(sim, snow_spec(cfg))
-    summary.update({"base": base.kind, "base_fixed_spheres": int(len(base.fixed)), "base_bonds": int(len(base.bonds)),
-                    "base_bonds_broken": base.broken(sim)})
+    summary.update(end_state(sim, cfg, plate, centre, radius_m, half_t, footprint, rho_before, mass_before))
     # the unload step (Wong's unloading modulus, tiresnow/rigs/unload.py), after the loaded state is measured
     summary.update(unload_plate(sim, cfg, plate, share, load_N, radius_m, probe, every, hold, sinkage,
                                 summary["contact_force_N"], equilibrium))

@@ -23,12 +23,10 @@ import time
 import numpy as np
 
 from . import runlock
-from .base import Base
-from .measure import overlap_summary, plate_density
-from .plate import _validate, build_plate_simulation, plate_zero, rest
+from .measure import plate_density
+from .plate import _validate, build_plate_simulation, end_state, plate_zero, rest
 from .probe import attach_probe, finish_run
 from .snow import plate_symmetric
-from .snowspec import snow_spec
 from .unload import applied_load, set_vertical_load_ramp, unload_plate
 
 __all__ = ["run_plate_staircase"]
@@ -99,15 +97,7 @@ def _staircase(cfg, bed, radius_m, loads, out_dir, progress, symmetric):
                "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
                "seed": int(bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),
                "zero_offset_m": float(surface - bed.surface_height)}
-    c = sim.body(plate).position
-    under = np.hypot(sim.positions[:, 0] - c[0], sim.positions[:, 1] - c[1]) < radius_m
-    summary.update(overlap_summary(sim.positions, sim.radii, under))
-    rho = plate_density(sim.positions, sim.masses, centre, radius_m, c[2] - half_t, area=footprint)
-    summary.update({"density_before_kg_m3": rho_before, "density_under_plate_kg_m3": rho,
-                    "column_mass_retained": float(rho * footprint * (c[2] - half_t) / mass_before)})
-    base = Base.of(sim, snow_spec(cfg))
-    summary.update({"base": base.kind, "base_fixed_spheres": int(len(base.fixed)), "base_bonds": int(len(base.bonds)),
-                    "base_bonds_broken": base.broken(sim)})
+    summary.update(end_state(sim, cfg, plate, centre, radius_m, half_t, footprint, rho_before, mass_before))
     summary.update(unload_plate(sim, cfg, plate, share, loads[-1], radius_m, probe, every, hold,  # NaN unless all at rest
                                 steps["sinkage_m"][-1], steps["contact_force_N"][-1], equilibrium))
     summary.update({"sim_time_s": float(sim.time), "wall_time_s": float(time.perf_counter() - wall0),
