@@ -30,8 +30,6 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-
 OUT = Path(__file__).resolve().parent / "out"
 COHESION = 2.0e4  # J/m^3
 

@@ -5,8 +5,6 @@ box scatters), the upper and lower box carry equal and opposite shear forces (mo
 the shear plane carries the lid's load (dead load plus the damper's resistance to the lid's
 motion) plus the grains above it (vertical balance), and the lid starts clear of every grain."""
 
-import math
-
 import numpy as np
 import pandas as pd
 import pytest
