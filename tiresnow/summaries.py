@@ -181,18 +181,30 @@ _PLATE_SURFACE = (
     _f("surface_mean_m", "number", "m", "the bed's mean surface height"),
     _f("zero_offset_m", "number", "m", "`surface_m` - `surface_mean_m`"),
 )
-_PLATE_END = (  # the loaded state at the end (a staircase's: under its top load), then the unload step from it
+_PLATE_LOADED = (  # the loaded state at the end (a staircase's: under its last load run)
     _f("density_before_kg_m3", "number?", "kg/m^3", "bulk density of the column under the plate before loading"),
-    _f("density_under_plate_kg_m3", "number?", "kg/m^3", "the same at rest under the (top) load"),
+    _f("density_under_plate_kg_m3", "number?", "kg/m^3", "the same at rest under the (last) load"),
     _f("column_mass_retained", "number?", "-", "share of the column's mass still under the plate"),
     *_BASE,
+)
+_PLATE_UNLOAD = (  # the dead-load run's unload step from its load
     _f("unload_load_N", "number?", "N", "the load the unload step lowers to (NaN: the step did not run)"),
     _f("unload_sinkage_m", "number?", "m", "sinkage at rest after unloading"),
     _f("unload_contact_force_N", "number?", "N", "contact force at rest after unloading"),
     _f("unload_equilibrium", "bool", "", "the unloaded plate came to rest"),
     _f("unloading_modulus_Pa_m", "number?", "Pa/m", "Wong's unloading modulus k_u, the pressure drop per "
-       "rebound, from the (top) load"),
+       "rebound"),
     _f("unload_rebound_m", "number?", "m", "the rebound on unloading"),
+)
+_STAIRCASE_UNLOAD = (  # a staircase's unload-reload cycle at each step (NaN: no cycle at that step)
+    _f("unload_load_N", "list", "N", "the load each step's unload lowers to"),
+    _f("unload_sinkage_m", "list", "m", "sinkage at rest after each step's unload"),
+    _f("unload_contact_force_N", "list", "N", "contact force at rest there"),
+    _f("unload_rest_time_s", "list", "s", "how long each unload took to come to rest (NaN: not at rest)"),
+    _f("unloading_modulus_Pa_m", "list", "Pa/m", "Wong's unloading modulus k_u from each step's load"),
+    _f("unload_rebound_m", "list", "m", "each step's rebound on unloading"),
+    _f("reload_sinkage_m", "list", "m", "sinkage at rest once the step's load is back on (NaN: the top step, "
+       "not reloaded); minus `sinkage_m`: the set the cycle left"),
 )
 
 PLATE_RUN = Record("plate_run", "A plate run (`plate/<bed>/radius<r>m_load<F>N/summary.json`)", (
@@ -208,7 +220,8 @@ PLATE_RUN = Record("plate_run", "A plate run (`plate/<bed>/radius<r>m_load<F>N/s
     *_PLATE_SURFACE,
     _f("sinking_rate_m_s", "number", "m/s", "the plate's speed over the last rest window"),
     *_OVERLAP,
-    *_PLATE_END,
+    *_PLATE_LOADED,
+    *_PLATE_UNLOAD,
     *_SLEEP,
     PROVENANCE,
 ))
@@ -231,7 +244,8 @@ PLATE_STAIRCASE = Record("plate_staircase", "A plate load staircase (`tiresnow.r
     *_RUN,
     *_PLATE_SURFACE,
     *_OVERLAP,
-    *_PLATE_END,
+    *_PLATE_LOADED,
+    *_STAIRCASE_UNLOAD,
     *_SLEEP,
     PROVENANCE,
 ))

@@ -1,13 +1,16 @@
 """Wong's unloading modulus k_u from the plate runs' unload steps, with intervals.
 
-Each plate run at rest gives one secant k_u,i = (p_u − p_a)/(z_u − z_a) between its loaded and
-its unloaded rest states (:mod:`tiresnow.rigs.unload`). Over the runs, by ordinary least squares:
+Each plate load at rest with an unload step (a dead-load run, or a step of a load staircase with its
+unload-reload cycle) gives one secant k_u,i = (p_u − p_a)/(z_u − z_a) between its loaded and its
+unloaded rest states (:mod:`tiresnow.rigs.unload`). Over the loads, by ordinary least squares:
 
     k_u = k_0 + A_u z_u                    (Wong's form: the modulus grows with the unloading depth)
 
 with t intervals on N − 2 degrees of freedom, and the mean k_u with its t interval on N − 1 (the
-constant-modulus alternative, used when the slope's interval contains 0). Runs are independent
-replicates here (one rest state each), so no serial-correlation correction is needed.
+constant-modulus alternative, used when the slope's interval contains 0). The points are taken
+as independent, one rest state each. They all come from one bed, the steps of a staircase from one
+column loaded in turn, so the intervals are that bed's (as Bekker's NLS intervals over runs are),
+not an interval over beds.
 """
 
 from __future__ import annotations

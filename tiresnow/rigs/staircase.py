@@ -8,8 +8,16 @@ criteria: :func:`~tiresnow.rigs.plate.rest`) or until ``plate_test.max_time_s`` 
 began. A step's sinkage is the mean depth over its rest window, from the same zero (the disk's first
 contact with the bed as packed). A step that does not come to rest ends the staircase: its sinkage
 is its last window's, reported with ``equilibrium`` false, and the steps above it are not run (NaN),
-never a result passed off as rest. Then, if ``plate_test.unload.enabled`` and every step came to
-rest, the unload step (:mod:`~tiresnow.rigs.unload`) from the top load.
+never a result passed off as rest.
+
+With ``plate_test.unload.enabled``, every step at rest is followed by an unload-reload cycle, as in
+a bevameter's repetitive loading (Wong, *Terramechanics and Off-Road Vehicle Engineering*, ch. 4):
+the unload step of :mod:`~tiresnow.rigs.unload` (Wong's unloading modulus k_u from that step's
+load), then the step's load ramped back on over ``load_ramp_s`` and held to rest (its
+``reload_sinkage_m``; less the step's ``sinkage_m`` it is the set the cycle left), then the next
+step. So one staircase gives one k_u per load, as the dead-load runs do. The top step is unloaded
+once its end state is measured, and not reloaded. An unload or reload that does not come to rest
+ends the staircase as a step would (``equilibrium`` false, the steps above not run).
 
 Whether a snow's staircase gives its fresh-bed dead-load sinkage at each load is a measurement (a
 crushing snow need not be path-independent): ``config/scans/staircase_*.yaml``, docs/domain.md.
@@ -29,7 +37,7 @@ from .probe import attach_probe, finish_run
 from .snow import plate_symmetric
 from .unload import applied_load, set_vertical_load_ramp, unload_plate
 
-__all__ = ["run_plate_staircase"]
+__all__ = ["run_plate_staircase", "staircase_rows"]
 
 
 def run_plate_staircase(cfg, bed, radius_m, loads_N, out_dir, progress=True, symmetric=None):
@@ -61,36 +69,38 @@ def _staircase(cfg, bed, radius_m, loads, out_dir, progress, symmetric):
                   "contact_force_N": lambda s: share * s.body(plate).contact_force[2],
                   "velocity_m_s": lambda s: s.body(plate).velocity[2],
                   "load_N": lambda s: applied_load(s, plate, share)}
-    duration = len(loads) * p["max_time_s"] + (p["unload"]["max_time_s"] if p["unload"]["enabled"] else 0.0)
+    cycles = bool(p["unload"]["enabled"])
+    u_max = p["unload"]["max_time_s"] if cycles else 0.0
+    duration = len(loads) * (2 * p["max_time_s"] + u_max)
     probe, every = attach_probe(sim, cfg, out_dir, quantities, duration_s=duration, body=plate, body_name="plate",
                                 color=(160, 160, 170),
                                 label=f"plate r={radius_m:g} m staircase {loads[0]:g}-{loads[-1]:g} N" if progress else None)
     hold = max(1, int(round(p["equilibrium_hold_s"] / (every * sim.dt))))
     nan = float("nan")
-    steps = {k: [nan] * len(loads) for k in ("sinkage_m", "contact_force_N", "sinking_rate_m_s", "rest_time_s",
-                                             "step_start_s")}
+    steps = {k: [nan] * len(loads) for k in STEP_KEYS + UNLOAD_KEYS}
     at_rest = 0
+    whole = True  # no unload or reload failed to come to rest
     start, previous = 0.0, 0.0
     for k, load in enumerate(loads):
         if k > 0:
             start = sim.time
             set_vertical_load_ramp(sim, plate, start, p["load_ramp_s"], previous / share, load / share)
         ok = rest(sim, probe, p, every, hold, load, start + p["load_ramp_s"], start + p["max_time_s"])
-        cols = probe.columns()
-        w = slice(-hold, None)
-        steps["sinkage_m"][k] = float(np.mean(cols["depth_m"][w]))
-        steps["contact_force_N"][k] = float(np.mean(cols["contact_force_N"][w]))
-        steps["sinking_rate_m_s"][k] = float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
-                                             max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12))
         steps["step_start_s"][k] = float(start)
+        _window(steps, k, probe, hold, "sinkage_m", "contact_force_N", "sinking_rate_m_s")
         if not ok:
             break
         steps["rest_time_s"][k] = float(sim.time - start)
         at_rest += 1
         previous = load
-    equilibrium = at_rest == len(loads)
+        if cycles and k < len(loads) - 1:  # the unload-reload cycle; the top step's unload follows the end state
+            if not (_unload(sim, cfg, plate, share, load, radius_m, probe, every, hold, steps, k)
+                    and _reload(sim, p, plate, share, load, probe, every, hold, steps, k)):
+                whole = False
+                break
+    equilibrium = at_rest == len(loads) and whole
     summary = {"radius_m": radius_m, "loads_N": list(loads), "pressure_Pa": [f / (math.pi * radius_m**2) for f in loads],
-               **steps, "steps_at_rest": int(at_rest), "equilibrium": bool(equilibrium),
+               **{key: steps[key] for key in STEP_KEYS}, "steps_at_rest": int(at_rest), "equilibrium": bool(equilibrium),
                "bed_depth_m": float(bed.height), "deep_bed": bool(bed.height > 1.5 * p["bed_depth_m"]),
                "n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
                "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
@@ -98,10 +108,75 @@ def _staircase(cfg, bed, radius_m, loads, out_dir, progress, symmetric):
                "seed": int(bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),
                "zero_offset_m": float(surface - bed.surface_height)}
     summary.update(end_state(sim, cfg, plate, centre, radius_m, half_t, footprint, rho_before, mass_before))
-    summary.update(unload_plate(sim, cfg, plate, share, loads[-1], radius_m, probe, every, hold,  # NaN unless all at rest
-                                steps["sinkage_m"][-1], steps["contact_force_N"][-1], equilibrium))
+    if cycles and equilibrium:  # the top step's unload, from the loaded end state
+        _unload(sim, cfg, plate, share, loads[-1], radius_m, probe, every, hold, steps, len(loads) - 1)
+    summary.update({key: steps[key] for key in UNLOAD_KEYS})
     summary.update({"sim_time_s": float(sim.time), "wall_time_s": float(time.perf_counter() - wall0),
                     "asleep_fraction": float(sim.asleep_fraction()),
                     "asleep_pair_fraction": float(sim.asleep_pair_fraction())})
     finish_run(out_dir, probe, probe.columns(), summary, cfg=cfg, kind="plate_staircase")
     return summary
+
+
+STEP_KEYS = ("sinkage_m", "contact_force_N", "sinking_rate_m_s", "rest_time_s", "step_start_s")
+UNLOAD_KEYS = ("unload_load_N", "unload_sinkage_m", "unload_contact_force_N", "unload_rest_time_s",
+               "unloading_modulus_Pa_m", "unload_rebound_m", "reload_sinkage_m")
+
+
+def _window(steps, k, probe, hold, depth_key, force_key, rate_key=None):
+    """Step ``k``'s rest-window means (depth, contact force and, with ``rate_key``, sinking rate) into ``steps``."""
+    cols = probe.columns()
+    steps[depth_key][k] = float(np.mean(cols["depth_m"][-hold:]))
+    if force_key:
+        steps[force_key][k] = float(np.mean(cols["contact_force_N"][-hold:]))
+    if rate_key:
+        steps[rate_key][k] = float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
+                                   max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12))
+
+
+def _unload(sim, cfg, plate, share, load, radius_m, probe, every, hold, steps, k) -> bool:
+    """Step ``k``'s unload (:func:`~tiresnow.rigs.unload.unload_plate` from its rest state); whether it came to rest."""
+    t0 = sim.time
+    u = unload_plate(sim, cfg, plate, share, load, radius_m, probe, every, hold, steps["sinkage_m"][k],
+                     steps["contact_force_N"][k], True)
+    for key in ("unload_load_N", "unload_sinkage_m", "unload_contact_force_N", "unloading_modulus_Pa_m",
+                "unload_rebound_m"):
+        steps[key][k] = float(u[key])
+    if u["unload_equilibrium"]:
+        steps["unload_rest_time_s"][k] = float(sim.time - t0)
+    return bool(u["unload_equilibrium"])
+
+
+def _reload(sim, p, plate, share, load, probe, every, hold, steps, k) -> bool:
+    """Step ``k``'s load back on over ``load_ramp_s`` and held to rest; whether it came to rest."""
+    start = sim.time
+    set_vertical_load_ramp(sim, plate, start, p["load_ramp_s"], steps["unload_load_N"][k] / share, load / share)
+    ok = rest(sim, probe, p, every, hold, load, start + p["load_ramp_s"], start + p["max_time_s"])
+    if ok:
+        _window(steps, k, probe, hold, "reload_sinkage_m", None)
+    return ok
+
+
+def staircase_rows(summary) -> list[dict]:
+    """A ``plate_staircase`` summary as one row per load in the shape of a ``plate_run`` record (what
+    the plate table, the Bekker and k_u fits read): the step's own lists (``equilibrium``: the step
+    came to rest; ``unload_equilibrium``: its unload did), the bed's and run's scalars on every row,
+    and the end state (overlaps, densification, sleep) and the run's times on the row of the last
+    step run, NaN on the others; ``staircase_step`` and ``staircase_steps`` say where a row stands."""
+    s = dict(summary)
+    loads = s["loads_N"]
+    last = max(k for k in range(len(loads)) if math.isfinite(s["sinkage_m"][k]))
+    lists = {k for k, v in s.items() if isinstance(v, list)}
+    end_keys = ("overlap_ratio_p90", "overlap_ratio_max", "density_under_plate_kg_m3", "column_mass_retained",
+                "asleep_fraction", "asleep_pair_fraction", "sim_time_s", "wall_time_s")
+    common = {k: v for k, v in s.items() if k not in lists and k not in end_keys
+              and k not in ("loads_N", "equilibrium", "steps_at_rest", "provenance")}
+    rows = []
+    for k, load in enumerate(loads):
+        row = dict(common, load_N=float(load), **{key: s[key][k] for key in lists if key != "loads_N"})
+        row.update(equilibrium=math.isfinite(s["rest_time_s"][k]),
+                   unload_equilibrium=math.isfinite(s["unload_rest_time_s"][k]),
+                   staircase_step=k, staircase_steps=len(loads), staircase_equilibrium=bool(s["equilibrium"]))
+        row.update({key: (s.get(key, float("nan")) if k == last else float("nan")) for key in end_keys})
+        rows.append(row)
+    return rows
