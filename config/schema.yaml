@@ -266,7 +266,7 @@ properties:
         default: {restitution: 0.3, friction: 0.3, rolling_friction: 0.05, cohesion_energy_density_J_m3: 0.0}
 
   plate_test:
-    description: "Bekker flat-plate sinkage test (paper 2.3.1): rigid disks under ramped dead loads on a settled bed."
+    description: "Bekker flat-plate sinkage test (paper 2.3.1): rigid disks under ramped dead loads on a settled bed (one load staircase per bed and radius, or a fresh bed per load: protocol)."
     type: object
     additionalProperties: false
     required: [radii_m, loads_N, bed_repeats]   # the study's design: config/config.yaml
@@ -319,6 +319,11 @@ properties:
         type: string
         enum: [none, quarter]
         default: none
+      protocol:
+        description: "How the loads are applied: staircase (one run per bed and radius through the loads in rising order, each held to rest, as a bevameter does; tiresnow.rigs.staircase) or deadload (a fresh bed per load: one run per bed, radius and load). Their sinkages agree within the bed-to-bed scatter on both snows (docs/domain.md)."
+        type: string
+        enum: [staircase, deadload]
+        default: staircase
       damping_N_s_m:
         description: "Viscous damper on the plate's vertical DOF, force -c v [N s/m] (removes rattling on grains; zero at rest)."
         type: number
@@ -375,7 +380,7 @@ properties:
         type: boolean
         default: true
       unload:
-        description: "Unload step at the end of each plate run at rest: the load is lowered and the rebound measured, giving Wong's unloading modulus k_u [Pa/m]."
+        description: "Unload step after each load at rest (on the bed the models' Bekker law comes from): the load is lowered and the rebound measured, giving Wong's unloading modulus k_u [Pa/m]; in a staircase the load then goes back on before the next step (an unload-reload cycle)."
         type: object
         additionalProperties: false
         default: {}
@@ -823,7 +828,7 @@ properties:
         maximum: 100000
         default: 30
       plate_runtime_min:
-        description: "Wall-time request of one plate run [min]."
+        description: "Wall-time request of one dead-load plate run [min]; a load staircase asks for this times its number of loads."
         type: integer
         minimum: 1
         maximum: 100000

@@ -17,6 +17,9 @@ from tiresnow.cli import main
     (["tire", "--load", "3000", "--slip", "0.1", "--seed", "99", "--out", "x"], "--seed must be in [0, 14]"),
     (["plate", "--radius", "0.01", "--load", "3000", "--out", "x"], "the fidelity floor is 10"),
     (["plate", "--radius", "abc", "--load", "3000", "--out", "x"], "--radius must be a number"),
+    (["plate", "--radius", "0.1", "--load", "1000", "2000", "1000", "--out", "x"],
+     "--load 1000 2000 1000: the loads of a staircase must be distinct"),
+    (["plate", "--radius", "0.1", "--load", "1000", "-2", "--out", "x"], "--load must be > 0"),
     (["tire", "--load", "3000", "--slip", "0.1", "--out", "x", "--config", "missing.yaml"], "missing.yaml"),
 ])
 def test_bad_arguments_exit_2_with_one_line(argv, message, capsys, tmp_path, monkeypatch):

@@ -119,16 +119,15 @@ def test_each_kept_spec_reads_and_keeps_its_runs_in_docs_data(spec):
 def test_a_staircase_variant_gives_one_row_per_load_paired_with_the_dead_loads(tmp_path):
     out = tmp_path / "out.jsonl"
     path = write_spec(tmp_path, configfiles=[str(SMOKE)], out=str(out), plate=[[0.1, 2000], [0.1, 1000]],
-                      set=QUICK, variants={"deadload": {}, "staircase": {"plate_protocol": "staircase"}})
+                      set=QUICK, variants={"deadload": {"plate_test": {"protocol": "deadload"}}, "staircase": {}})
     spec = scan.read_spec(path)
-    assert spec.protocols == {"deadload": "deadload", "staircase": "staircase"}
-    assert spec.configs["deadload"] == spec.configs["staircase"]  # the protocol is the scan's, not a config key
+    assert spec.protocols == {"deadload": "deadload", "staircase": "staircase"}  # the config's; staircase by default
     scan.run_scan(spec, echo=lambda m: None, bed_dir=tmp_path / "beds")
     rows = scan.read_rows(out)
     stair = sorted((r for r in rows if r["variant"] == "staircase"), key=lambda r: r["load_N"])
     dead = {r["load_N"]: r for r in rows if r["variant"] == "deadload"}
     assert [r["cell"] for r in stair] == ["plate r=0.1 m 1000 N", "plate r=0.1 m 2000 N"]
-    assert [r["staircase_step"] for r in stair] == [0, 1] and {r["staircase_loads"] for r in stair} == {2}
+    assert [r["staircase_step"] for r in stair] == [0, 1] and {r["staircase_steps"] for r in stair} == {2}
     assert stair[0]["sinkage_m"] == dead[1000.0]["sinkage_m"]  # its first step is the 1 kN dead-load run
     assert stair[0]["sinkage_m"] < stair[1]["sinkage_m"] and all(r["equilibrium"] for r in stair)
     change = stair[1]["sinkage_m"] / dead[2000.0]["sinkage_m"] - 1
@@ -140,9 +139,11 @@ def test_a_staircase_variant_gives_one_row_per_load_paired_with_the_dead_loads(t
     scan.run_scan(spec, echo=lambda m: None, bed_dir=tmp_path / "beds")
     again = [r for r in scan.read_rows(out) if r["variant"] == "staircase"]
     assert len(again) == 2 and next(r for r in again if r["load_N"] == 1000.0)["sinkage_m"] == stair[0]["sinkage_m"]
-    assert {r["staircase_loads"] for r in again} == {2}
-    with pytest.raises(scan.SpecError, match="plate_protocol = 'ladder'"):
-        scan.read_spec(write_spec(tmp_path, variants={"a": {"plate_protocol": "ladder"}}))
+    assert {r["staircase_steps"] for r in again} == {2}
+    with pytest.raises(scan.SpecError, match="plate_protocol is now the config key plate_test.protocol"):
+        scan.read_spec(write_spec(tmp_path, variants={"a": {"plate_protocol": "staircase"}}))
+    with pytest.raises(scan.SpecError, match="plate_test.protocol"):
+        scan.read_spec(write_spec(tmp_path, variants={"a": {"plate_test": {"protocol": "ladder"}}}))
 
 
 def test_a_run_the_engine_refuses_ends_the_scan_in_one_line_and_the_other_runs_are_kept(tmp_path, capsys):
@@ -151,6 +152,6 @@ def test_a_run_the_engine_refuses_ends_the_scan_in_one_line_and_the_other_runs_a
                       variants={"ok": {}, "too_long_a_step": {"dem": {"dt_fraction": 0.9}}})
     assert cli.main(["scan", str(path), "--bed-dir", str(tmp_path / "beds")]) == 2
     err = capsys.readouterr().err.splitlines()[-1]  # after the scan's progress lines: the refusal, one line
-    assert err.startswith("tiresnow: error: scan spec: variant too_long_a_step, bed 0, plate r=0.1 m 1000 N: ")
+    assert err.startswith("tiresnow: error: scan spec: variant too_long_a_step, bed 0, staircase r=0.1 m: ")
     assert "exceeds the stable limit" in err and "the other runs are kept" in err
     assert [r["variant"] for r in scan.read_rows(out)] == ["ok"]

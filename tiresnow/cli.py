@@ -1,6 +1,6 @@
 """``tiresnow`` command line: run one experiment outside Snakemake, open a recording.
 
-    tiresnow plate --radius 0.1 --load 3000 --out DIR [--config FILE ...] [--deep] [--bed BED.npz] [--force]
+    tiresnow plate --radius 0.1 --load 3000 [4000 ...] --out DIR [--config FILE ...] [--deep] [--bed BED.npz] [--force]
     tiresnow tire  --load 4000 --slip 0.10 --seed 3 --out DIR [--config FILE ...] [--bed BED.npz] [--force]
     tiresnow view  RUN_DIR [--web [--port 9090] [--grpc-port 9876]]
     tiresnow warmup
@@ -105,7 +105,8 @@ def parser():
                         help="run into an --out that already holds a run, replacing its outputs")
     p = sub.add_parser("plate", parents=[common], help="one plate-sinkage test")
     p.add_argument("--radius", type=_positive("--radius"), required=True, help="plate radius [m]")
-    p.add_argument("--load", type=_positive("--load"), required=True, help="dead load [N]")
+    p.add_argument("--load", type=_positive("--load"), required=True, nargs="+",
+                   help="dead load [N]; several: one load staircase through them (tiresnow.rigs.staircase)")
     p.add_argument("--deep", action="store_true", help="on a bed twice as deep (floor control)")
     p.add_argument("--out", type=Path, required=True, help="run directory")
     p.add_argument("--bed", type=Path, help="a packed plate bed (results/<run>/beds/plate_*.npz) instead of packing one")
@@ -305,12 +306,20 @@ def _main(args):
             if args.command == "plate":
                 from tiresnow.rigs.plate import check_plate_args
 
-                check_plate_args(cfg, args.radius, args.load)
+                for load in args.load:
+                    check_plate_args(cfg, args.radius, load)
+                if len(set(args.load)) != len(args.load):
+                    return _fail(f"--load {' '.join(f'{f:g}' for f in args.load)}: the loads of a staircase must be distinct")
                 rigs.check_fidelity(cfg, ("plate",))
                 bed = _bed(args.bed, cfg, "plate")
                 with runlock.hold_dir(args.out):  # before the packing (the rig's own lock nests in it)
                     bed = bed or rigs.make_plate_bed(cfg, deep=args.deep, progress=progress)
-                    summary = rigs.run_plate_test(cfg, bed, args.radius, args.load, args.out, progress=not args.quiet)
+                    if len(args.load) == 1:
+                        summary = rigs.run_plate_test(cfg, bed, args.radius, args.load[0], args.out,
+                                                      progress=not args.quiet)
+                    else:
+                        summary = rigs.run_plate_staircase(cfg, bed, args.radius, args.load, args.out,
+                                                           progress=not args.quiet)
             else:
                 if args.seed >= cfg["tire_test"]["repeats"]:
                     return _fail(f"--seed must be in [0, {cfg['tire_test']['repeats'] - 1}] (tire_test.repeats)")

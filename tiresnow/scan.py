@@ -16,10 +16,10 @@ A scan spec (YAML; the kept ones are in ``config/scans/``) names what is compare
     wander: {from_m: 0.1, window_m: 0.3, step_m: 0.01}   # optional: each tire run's along-track wander
 
 A variant's ``extends:`` names preset files (relative to the spec) under its overrides, as a config
-file's does; its ``plate_protocol: staircase`` runs its plate cells of one radius as one load
-staircase per bed (:mod:`tiresnow.rigs.staircase`), one row per load with the dead-load cell's name,
-so a staircase variant pairs with a dead-load baseline load by load (``plate_protocol: deadload``,
-the default: one fresh bed per load). ``wander`` adds to each tire run's row its sinkage's along-track wander over the drive
+file's does. A variant's plate cells run by its ``plate_test.protocol``: ``staircase`` (the default)
+runs its cells of one radius as one load staircase per bed (:mod:`tiresnow.rigs.staircase`), one row
+per load with the dead-load cell's name, so a staircase variant pairs with a ``deadload`` baseline
+(one fresh bed per load) load by load. ``wander`` adds to each tire run's row its sinkage's along-track wander over the drive
 from ``from_m`` on (:func:`tiresnow.rigs.measure.along_track_wander`: ``wander_mean_m``,
 ``wander_sd_m``, ``wander_residual_sd_m``, ``wander_trend_m``, and for windows ``window_m`` long
 every ``step_m`` the share that passes the run's drift test, ``wander_pass_fraction``).
@@ -65,7 +65,6 @@ PLATE_KEYS = ("sinkage_m", "contact_force_N", "overlap_ratio_p90", "wall_time_s"
 _SPEC_KEYS = {"description", "configfiles", "set", "variants", "baseline", "beds", "tire", "plate", "keys", "out",
               "wander"}
 _WANDER_KEYS = {"from_m", "window_m", "step_m"}
-PROTOCOLS = ("deadload", "staircase")
 
 
 class SpecError(ConfigError):
@@ -87,7 +86,7 @@ class Spec:
     keys: tuple
     out: Path
     wander: dict | None = None
-    protocols: dict = field(default_factory=dict)   # variant -> plate protocol (deadload | staircase)
+    protocols: dict = field(default_factory=dict)   # variant -> its plate_test.protocol (staircase | deadload)
 
     @property
     def name(self) -> str:
@@ -142,11 +141,9 @@ def read_spec(path) -> Spec:
         over = copy.deepcopy(over or {})
         if not isinstance(over, dict):
             raise SpecError(f"scan spec {path}: variants.{name} must be a mapping of config overrides", "variants")
-        protocol = over.pop("plate_protocol", "deadload")
-        if protocol not in PROTOCOLS:
-            raise SpecError(f"scan spec {path}: variants.{name}.plate_protocol = {protocol!r}; allowed: "
-                            f"{', '.join(PROTOCOLS)}", "variants")
-        protocols[name] = protocol
+        if "plate_protocol" in over:
+            raise SpecError(f"scan spec {path}: variants.{name}.plate_protocol is now the config key "
+                            f"plate_test.protocol (staircase | deadload)", "variants")
         presets = over.pop(EXTENDS, [])
         presets = [presets] if isinstance(presets, str) else presets
         if not isinstance(presets, list) or not all(isinstance(f, str) for f in presets):
@@ -162,9 +159,9 @@ def read_spec(path) -> Spec:
             check_fidelity(cfg)
         except ConfigError as err:
             raise SpecError(f"scan spec {path}: variant {name}: {err}", err.path) from None
-        variants[name] = dict(over, **({EXTENDS: presets} if presets else {}),
-                              **({"plate_protocol": protocol} if protocol != "deadload" else {}))
+        variants[name] = dict(over, **({EXTENDS: presets} if presets else {}))
         configs[name] = cfg
+        protocols[name] = cfg["plate_test"]["protocol"]
     baseline = raw.get("baseline", next(iter(variants)))
     if baseline not in variants:
         raise SpecError(f"scan spec {path}: baseline {baseline!r} is not a variant; variants: {', '.join(variants)}",
@@ -295,8 +292,9 @@ def _bed(cfg, rig, bed_index, bed_dir):
 def _staircase_rows(spec, cfg, variant, bed_index, plates, bed_dir, runs_dir, commit) -> list[dict]:
     """One load staircase per radius of ``plates`` on the unit's plate bed, through every load the
     spec has at that radius (a staircase through a subset would be another protocol); one row per
-    load of ``plates`` (the ones still missing)."""
-    from tiresnow.rigs.staircase import run_plate_staircase
+    load of ``plates`` (the ones still missing), :func:`~tiresnow.rigs.staircase.staircase_rows`'s
+    with the whole staircase's wall time beside its own on every row (``staircase_wall_time_s``)."""
+    from tiresnow.rigs.staircase import run_plate_staircase, staircase_rows
 
     bed, pack_s = _bed(cfg, "plate", bed_index, bed_dir)
     rows = []
@@ -311,17 +309,13 @@ def _staircase_rows(spec, cfg, variant, bed_index, plates, bed_dir, runs_dir, co
                 s = run_plate_staircase(cfg, bed, radius, loads, d, progress=False)
             except ValueError as err:
                 raise SpecError(f"scan {spec.name}: variant {variant}, bed {bed_index}, {name}: {err}") from None
-        common = {k: v for k, v in s.items() if not isinstance(v, list) and k not in ("equilibrium", "provenance")}
-        for k, load in enumerate(s["loads_N"]):
-            if (radius, load) not in wanted:
+        for row in staircase_rows(s):
+            if (radius, row["load_N"]) not in wanted:
                 continue
-            row = dict(common, load_N=load, pressure_Pa=s["pressure_Pa"][k], sinkage_m=s["sinkage_m"][k],
-                       contact_force_N=s["contact_force_N"][k], sinking_rate_m_s=s["sinking_rate_m_s"][k],
-                       rest_time_s=s["rest_time_s"][k], equilibrium=not math.isnan(s["rest_time_s"][k]),
-                       staircase_step=k, staircase_loads=len(loads), staircase_equilibrium=s["equilibrium"],
-                       scan=spec.name, variant=variant, bed=bed_index, cell=_cell_name("plate", radius, load),
-                       overrides=spec.variants[variant], config_hash=config_hash(cfg), commit=commit,
-                       bed_grains=int(len(bed.radii)), bed_pack_wall_s=pack_s)
+            row.update(staircase_wall_time_s=s["wall_time_s"], scan=spec.name, variant=variant, bed=bed_index,
+                       cell=_cell_name("plate", radius, row["load_N"]), overrides=spec.variants[variant],
+                       config_hash=config_hash(cfg), commit=commit, bed_grains=int(len(bed.radii)),
+                       bed_pack_wall_s=pack_s)
             rows.append(row)
     return rows
 

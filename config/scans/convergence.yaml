@@ -1,5 +1,5 @@
 description: "Resolution: the default 7 mm grains against 6 mm (1.6x the grains), plate on a 0.6 m bed"
-set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}
+set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6, protocol: deadload}}
 variants:
   r7mm: {}
   r6mm: {snow: {particle_radius_m: 0.006}}

@@ -1,5 +1,5 @@
 description: "Plate quarter bed behind two frictionless mirror walls (plate_test.symmetry: quarter) against the full bed, on a 0.6 m bed"
-set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}
+set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6, protocol: deadload}}
 variants:
   full: {}
   quarter: {plate_test: {symmetry: quarter}}

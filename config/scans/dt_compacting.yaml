@@ -1,6 +1,6 @@
 description: "The time step on the compacting snow (compacting_stiff): dem.dt_fraction 0.12 (its value) against 0.16, near the engine's stable limit, the same beds"
 configfiles: [../snow/compacting_stiff.yaml]
-set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}   # a smaller plate bed: the step's effect, not Bekker's
+set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6, protocol: deadload}}   # a smaller plate bed: the step's effect, not Bekker's
 variants:
   dt0.12: {}
   dt0.16: {dem: {dt_fraction: 0.16}}   # the engine's limit with room for sintered necks: 0.173 T_R

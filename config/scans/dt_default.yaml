@@ -1,5 +1,5 @@
 description: "The time step on the default snow: dem.dt_fraction 0.12 (its value) against 0.135, near the engine's stable limit, the same beds"
-set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6}}   # a smaller plate bed: the step's effect, not Bekker's
+set: {plate_test: {bed_length_m: 0.6, bed_width_m: 0.6, protocol: deadload}}   # a smaller plate bed: the step's effect, not Bekker's
 variants:
   dt0.12: {}
   dt0.135: {dem: {dt_fraction: 0.135}}   # the engine's limit with room for sintered necks: 0.140 T_R

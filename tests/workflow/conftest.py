@@ -44,6 +44,28 @@ def plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000, 4000, 5000)
     return out
 
 
+def as_staircases(summaries):
+    """Plate runs (:func:`plate_summaries`) as the load staircases the study's protocol writes: one
+    ``plate_staircase`` summary per (bed, radius), each step the run of its load, every step at rest."""
+    groups = {}
+    for s in summaries:
+        groups.setdefault((s["bed"], s["radius_m"]), []).append(s)
+    out = []
+    for (bed, r), runs in groups.items():
+        runs = sorted(runs, key=lambda s: s["load_N"])
+        n, nan = len(runs), float("nan")
+        st = {k: v for k, v in runs[-1].items() if k not in ("load_N", "sinkage_m", "pressure_Pa", "unload_equilibrium",
+                                                              "unload_sinkage_m", "unload_rebound_m", "unloading_modulus_Pa_m")}
+        st.update(loads_N=[s["load_N"] for s in runs], pressure_Pa=[s["pressure_Pa"] for s in runs],
+                  sinkage_m=[s["sinkage_m"] for s in runs], contact_force_N=[s["load_N"] for s in runs],
+                  rest_time_s=[0.3] * n, step_start_s=[0.4 * k for k in range(n)], steps_at_rest=n,
+                  unload_sinkage_m=[s["unload_sinkage_m"] for s in runs], unload_rebound_m=[s["unload_rebound_m"] for s in runs],
+                  unloading_modulus_Pa_m=[s["unloading_modulus_Pa_m"] for s in runs], unload_rest_time_s=[0.1] * n,
+                  reload_sinkage_m=[s["sinkage_m"] for s in runs[:-1]] + [nan], sim_time_s=0.5 * n, wall_time_s=25.0 * n)
+        out.append(st)
+    return out
+
+
 SHEAR = {"c": 5e3, "phi": math.radians(30.0), "k": 0.008}
 
 
@@ -114,12 +136,15 @@ def tire_timeseries(summary, n=60):
 
 def plate_timeseries(summary, n=40):
     t = np.linspace(0, summary["sim_time_s"], n)
-    return pd.DataFrame({"time_s": t, "depth_m": summary["sinkage_m"] * (1 - np.exp(-t / 0.05)),
-                         "contact_force_N": np.full(n, summary["load_N"]), "velocity_m_s": np.zeros(n),
-                         "load_N": np.full(n, summary["load_N"])})
+    z, f = (summary["sinkage_m"], summary["load_N"]) if "load_N" in summary else (summary["sinkage_m"][-1],
+                                                                                  summary["loads_N"][-1])
+    return pd.DataFrame({"time_s": t, "depth_m": z * (1 - np.exp(-t / 0.05)),
+                         "contact_force_N": np.full(n, f), "velocity_m_s": np.zeros(n), "load_N": np.full(n, f)})
 
 
 def run_kind(summary: dict) -> str:
+    if "loads_N" in summary:
+        return "plate_staircase"
     return "tire_run" if "slip" in summary else "shear_run" if "normal_stress_nominal_Pa" in summary else "plate_run"
 
 

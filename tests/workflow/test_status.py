@@ -173,12 +173,12 @@ def test_the_smoke_study_dag_counted_and_estimated():
     cfg = load_config(DEFAULT_CONFIG_PATH, ROOT / "config/test/smoke.yaml")
     p, t = cfg["plate_test"], cfg["tire_test"]
     n_tire = len(t["loads_N"]) * len(t["slips"]) * t["repeats"]
-    n_plate = (len(p["radii_m"]) * len(p["loads_N"]) * (p["bed_repeats"] + bool(p["tire_depth_series"]))
-               + bool(p["control_deep_bed"]))
+    assert p["protocol"] == "staircase"  # one run per bed and radius
+    n_plate = len(p["radii_m"]) * (p["bed_repeats"] + bool(p["tire_depth_series"])) + bool(p["control_deep_bed"])
     try:
         jobs = dry_run_jobs(ROOT, ["config/test/smoke.yaml"], [f"run={run}"])
         st = study_status(ROOT, jobs, cores=2)
-        assert st.rules["tire_run"].total == n_tire and st.rules["plate_run"].total == n_plate
+        assert st.rules["tire_run"].total == n_tire and st.rules["plate_staircase"].total == n_plate
         assert st.done == 0 and st.invocation == "none" and "tire_run" in st.unmeasured
         # two tire runs done at 40 and 60 s: the other n_tire - 2 are estimated at their mean, 50 s
         tire = [j.benchmark for j in jobs if j.rule == "tire_run"]

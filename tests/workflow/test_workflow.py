@@ -18,11 +18,11 @@ import yaml
 from tiresnow.artifacts import provenance
 from tiresnow.checks import load_config
 
-from conftest import plate_summaries, plate_timeseries, shear_runs, tire_summaries, tire_timeseries, write_run
+from conftest import as_staircases, plate_summaries, plate_timeseries, shear_runs, tire_summaries, tire_timeseries, write_run
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEFILE = ROOT / "Snakefile"
-DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "tire_drop", "tire_run",
+DEM_RULES = {"warmup", "pack_plate_bed", "pack_tire_bed", "plate_run", "plate_staircase", "tire_drop", "tire_run",
              "pack_tire_control_bed", "tire_control_run", "pack_shear_bed", "shear_run"}
 
 
@@ -50,12 +50,21 @@ def test_dry_run_default_config_is_the_papers_design():
     proc = snakemake("-n", "--forceall", "--cores", "2", "--quiet", "rules")  # whatever results/ holds
     counts = job_counts(proc.stdout + proc.stderr)
     assert counts["tire_run"] == 3 * 5 * 15
-    # three protocol beds + the tire-depth bed, each the whole design, + the deep-bed control
-    assert counts["plate_run"] == 3 * 5 * 3 + 3 * 5 + 1
+    # one load staircase per radius on three protocol beds and the tire-depth bed, + the deep-bed control
+    assert counts["plate_staircase"] == 3 * 3 + 3 + 1 and "plate_run" not in counts
     assert counts["pack_tire_bed"] == 15 and counts["pack_plate_bed"] == 5
     assert counts["pack_tire_control_bed"] == 1 and counts["tire_control_run"] == 1
     assert counts["tire_drop"] == 3 * 15  # one drop per (load, repeat), shared by the five slips
     assert counts["warmup"] == 1
+
+
+def test_dry_run_dead_load_protocol_runs_a_fresh_bed_per_load(tmp_path):
+    cfg = tmp_path / "deadload.yaml"
+    cfg.write_text(yaml.safe_dump({"plate_test": {"protocol": "deadload"}}))
+    counts = job_counts(snakemake("-n", "--forceall", "--cores", "2", "--quiet", "rules", "--configfile", str(cfg)).stdout)
+    # three protocol beds + the tire-depth bed, each the whole design, + the deep-bed control
+    assert counts["plate_run"] == 3 * 5 * 3 + 3 * 5 + 1 and "plate_staircase" not in counts
+    assert counts["pack_plate_bed"] == 5
 
 
 def test_lint():
@@ -108,13 +117,10 @@ def synthetic_study(tmp_path_factory):
         (beds / f"{name}.npz").write_bytes(b"synthetic")
         (beds / f"{name}.json").write_text(json.dumps({**info, "bulk_density_kg_m3": 320.0, "height_m": 0.2,
                                                        "n_particles": 20000, "provenance": bed_record}))
-    for s in plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000)):
-        bed = "deep" if s["deep_bed"] else "standard"
-        write_run(r / "plate" / bed / f"radius{token(s['radius_m'])}m_load{token(s['load_N'])}N", s, plate_timeseries(s))
-    for s in plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000), depth=0.12, deep=False, seed=1):
-        s["bed"] = "tiredepth"
-        write_run(r / "plate" / "tiredepth" / f"radius{token(s['radius_m'])}m_load{token(s['load_N'])}N", s,
-                  plate_timeseries(s))
+    tiredepth = plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000), depth=0.12, deep=False, seed=1)
+    for s in as_staircases(plate_summaries(radii=(0.1, 0.15, 0.2), loads=(1000, 2000, 3000))
+                           + [dict(s, bed="tiredepth") for s in tiredepth]):  # the default protocol: staircases
+        write_run(r / "plate" / s.pop("bed") / f"radius{token(s['radius_m'])}m_staircase", s, plate_timeseries(s))
     (beds / "tire_deep.npz").write_bytes(b"synthetic")
     (beds / "tire_deep.json").write_text(json.dumps({"deep": True, "repeat": 0, "bulk_density_kg_m3": 320.0,
                                                      "height_m": 0.24, "n_particles": 40000, "provenance": bed_record}))
@@ -152,6 +158,11 @@ def test_synthetic_study_outputs_are_consistent(synthetic_study):
     assert len(cells) == 9 and cells["n_runs"].sum() == 17
     plates = pd.read_csv(r / "calibration" / "plate_runs.csv")
     assert len(plates) == 3 * 3 * 2 + 1 and (plates["bed"] == "tiredepth").sum() == 9
+    stairs = plates.groupby(["bed", "plate_radius_m"])  # one row per step; the run's wall time on one of them
+    assert len(stairs) == 3 + 3 + 1 and (stairs["wall_time_s"].count() == 1).all()
+    assert (stairs["staircase_step"].max() + 1 == stairs["staircase_steps"].first()).all()
+    ku = json.loads((r / "calibration" / "unloading.json").read_text())
+    assert ku["bed"] == "tiredepth" and ku["n"] == 9  # one unload per step of the tire-depth bed's staircases
     like = json.loads((r / "calibration" / "bekker_tiredepth.json").read_text())
     assert like["kind"] == "tiredepth" and like["bed_depth_m"] == 0.12
     assert json.loads((r / "analysis" / "models.json").read_text())["bekker_file"].endswith("bekker_tiredepth.json")

@@ -134,7 +134,7 @@ def summary_markdown(*, cfg: Mapping, config_hash: str, plates: pd.DataFrame, ca
         f"B = {models['width_m']:.3f} m); grain radius {cfg['snow']['particle_radius_m'] * 1e3:g} mm "
         f"(paper: 2 mm). Paper: Gu et al. 2025, WEVJ 16(8) 466.", "",
         "## Runs", "",
-        f"- plate runs: {calibration['n_used']} of {calibration['n_runs']} reached equilibrium and enter the Bekker fit"
+        f"- plate loads (dead-load runs or staircase steps): {calibration['n_used']} of {calibration['n_runs']} reached equilibrium and enter the Bekker fit"
         + (f"; left out: {calibration['excluded_no_equilibrium']}" if calibration["excluded_no_equilibrium"] else ""),
         f"- tire runs: {len(used)} of {len(runs)} reached steady state; cells {len(cells)}"
         f" ({runs['load_N'].nunique()} loads × {runs['slip'].nunique()} slips × up to {runs['repeat'].nunique()} repeats)",

@@ -1,8 +1,9 @@
 """One evaluation of a candidate snow: its plate bed, the plate rig at every target plate size and
 load, the response and its misfit.
 
-The rig is the study's own (:func:`tiresnow.rigs.run_plate_test`, every ``plate_test`` setting:
-damping, ramp, rest criteria) on a bed of the calibration's footprint
+The rig is the study's own (``plate_test.protocol``: a load staircase per plate size,
+:func:`tiresnow.rigs.run_plate_staircase`, or a dead-load run per point, :func:`tiresnow.rigs.run_plate_test`;
+every ``plate_test`` setting: damping, ramp, rest criteria) on a bed of the calibration's footprint
 (``calibration.bed_length_m`` x ``bed_width_m``, ``calibration.plate_symmetry``) and the measured
 snow's depth (``calibration.target.depth_m``); no unload step, no recording.
 
@@ -74,22 +75,38 @@ def rebond(bed, cfg):
 
 
 def evaluate_plates(rig_cfg, target: PlateTarget, bed, out_dir, log=print) -> dict:
-    """Run the plate rig at every target point on ``bed``; each run's files go to
-    ``out_dir/radius<r>m_load<F>N/``. Returns the response (lists in target order)."""
-    from tiresnow.rigs import run_plate_test
+    """Run the plate rig at every target point on ``bed`` by ``plate_test.protocol``: one load
+    staircase per target radius through its loads (files in ``out_dir/radius<r>m_staircase/``), or
+    one dead-load run per point (``out_dir/radius<r>m_load<F>N/``). Returns the response (lists in
+    target order; a staircase's end state, its overlaps, on its top load's point, NaN on the others)."""
+    from tiresnow.rigs import run_plate_staircase, run_plate_test
+    from tiresnow.rigs.staircase import staircase_rows
 
     out_dir = Path(out_dir)
-    runs = []
-    for r, f in zip(target.radius_m, target.load_N):
-        d = out_dir / f"radius{r:g}m_load{f:g}N"
-        s = run_plate_test(rig_cfg, bed, float(r), float(f), d, progress=False)
-        runs.append(s)
-        log(f"  plate r = {r:g} m, F = {f:g} N: sinkage {1e3 * s['sinkage_m']:.2f} mm, at rest {s['equilibrium']}, "
-            f"{s['wall_time_s']:.0f} s")
-    return {"sinkage_m": [s["sinkage_m"] for s in runs], "equilibrium": [s["equilibrium"] for s in runs],
-            "bonds_broken": [s["bonds_broken"] for s in runs], "bonds_sintered": [s["bonds_sintered"] for s in runs],
-            "overlap_ratio_p90": [s.get("overlap_ratio_p90") for s in runs],
-            "wall_time_s": float(sum(s["wall_time_s"] for s in runs))}
+    points = list(zip((float(r) for r in target.radius_m), (float(f) for f in target.load_N)))
+    runs, wall = {}, 0.0
+    if rig_cfg["plate_test"]["protocol"] == "staircase":
+        for r in dict.fromkeys(r for r, _ in points):
+            loads = [f for q, f in points if q == r]
+            s = run_plate_staircase(rig_cfg, bed, r, loads, out_dir / f"radius{r:g}m_staircase", progress=False)
+            wall += s["wall_time_s"]
+            for row in staircase_rows(s):
+                runs[(r, row["load_N"])] = row
+            log(f"  plate r = {r:g} m, staircase {'/'.join(f'{f:g}' for f in s['loads_N'])} N: sinkage "
+                f"{'/'.join(f'{1e3 * z:.2f}' for z in s['sinkage_m'])} mm, {s['steps_at_rest']} of "
+                f"{len(s['loads_N'])} steps at rest, {s['wall_time_s']:.0f} s")
+    else:
+        for r, f in points:
+            s = run_plate_test(rig_cfg, bed, r, f, out_dir / f"radius{r:g}m_load{f:g}N", progress=False)
+            runs[(r, f)], wall = s, wall + s["wall_time_s"]
+            log(f"  plate r = {r:g} m, F = {f:g} N: sinkage {1e3 * s['sinkage_m']:.2f} mm, at rest {s['equilibrium']}, "
+                f"{s['wall_time_s']:.0f} s")
+    order = [runs[p] for p in points]
+    p90 = [s.get("overlap_ratio_p90") for s in order]
+    return {"sinkage_m": [s["sinkage_m"] for s in order], "equilibrium": [bool(s["equilibrium"]) for s in order],
+            "bonds_broken": [s["bonds_broken"] for s in order], "bonds_sintered": [s["bonds_sintered"] for s in order],
+            "overlap_ratio_p90": p90,
+            "wall_time_s": float(wall)}
 
 
 def evaluation(values, response, target, bulk_density_kg_m3, density_weight) -> dict:

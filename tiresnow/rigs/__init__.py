@@ -1,6 +1,7 @@
 """tiresnow.rigs — the study's virtual test rigs on the DEM engine.
 
 - :func:`run_plate_test`  plate-sinkage test (Bekker calibration), :mod:`~tiresnow.rigs.plate`
+- :func:`run_plate_staircase`  the plate through its loads in one run, :mod:`~tiresnow.rigs.staircase`
 - :func:`run_tire_test`   tire driven over snow at a load and slip (from a shared :func:`drop_tire`
   checkpoint or dropping it itself), :mod:`~tiresnow.rigs.tire`
 - :func:`make_plate_bed`, :func:`make_tire_bed`  the configured snow beds, :mod:`~tiresnow.rigs.snow`
@@ -19,10 +20,11 @@ from .plate import run_plate_test
 from .recording import RunRecorder
 from .rrd import summarize_rrd
 from .snow import check_fidelity, make_plate_bed, make_tire_bed
+from .staircase import run_plate_staircase
 from .tire import drop_tire, run_tire_test
 from .viewer import view
 
-__all__ = ["run_plate_test", "run_tire_test", "drop_tire", "make_plate_bed", "make_tire_bed", "check_fidelity",
+__all__ = ["run_plate_test", "run_plate_staircase", "run_tire_test", "drop_tire", "make_plate_bed", "make_tire_bed", "check_fidelity",
            "RunRecorder", "summarize_rrd", "view", "warmup"]
 
 

@@ -1,4 +1,32 @@
-# Calibration: plate-sinkage runs per (radius, load) and the Bekker fit.
+# Calibration: the plate-sinkage runs (plate_test.protocol: one load staircase per bed and radius, or a
+# dead-load run per bed, radius and load) and the Bekker fit.
+
+
+rule plate_staircase:
+    """One plate load staircase: the disk of radius {radius} m on the {bed} bed through the design's
+    loads in rising order, each held to rest (with an unload-reload cycle per step on the bed whose
+    runs give Wong's k_u)."""
+    input:
+        bed=f"{RDIR}/beds/plate_{{bed}}.npz",
+        warmup=ancient(WARMUP),
+    output:
+        **run_outputs(PLATE_STAIRCASE),
+    log:
+        f"{LOGS}/plate_staircase/{{bed}}_radius{{radius}}m.log",
+    benchmark:
+        f"{BENCH}/plate_staircase/{{bed}}_radius{{radius}}m.tsv"
+    threads: DEM_THREADS
+    resources:
+        mem_mb=RES["dem_mem_mb"],
+        runtime=lambda w: RES["plate_runtime_min"] * len(staircase_loads(w)),
+    params:
+        cfg=plate_rig_config,
+        radius_m=lambda w: design_value("plate_test.radii_m", w.radius),
+        loads_N=staircase_loads,
+    conda:
+        ENV
+    script:
+        "../scripts/run_plate_staircase.py"
 
 
 rule plate_run:
@@ -28,7 +56,8 @@ rule plate_run:
 
 
 rule collect_plate_runs:
-    """Every plate run's summary in one table (one row per run, equilibrium flag kept)."""
+    """Every plate run's summary in one table (one row per bed, radius and load, a staircase's steps
+    included; equilibrium flag kept)."""
     input:
         summaries=plate_summaries,
         beds=expand(f"{RDIR}/beds/plate_{{bed}}.json", bed=plate_beds()),
@@ -43,6 +72,7 @@ rule collect_plate_runs:
         mem_mb=RES["analysis_mem_mb"],
     params:
         kind="plate",
+        protocol=PROTOCOL,
     conda:
         ENV
     script:

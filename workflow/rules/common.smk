@@ -82,6 +82,18 @@ def plate_cells():
     return cells
 
 
+PROTOCOL = config["plate_test"]["protocol"]
+
+
+def plate_staircases():
+    """(bed, radius_m, loads) of every load staircase (plate_test.protocol: staircase): one per bed and
+    radius of plate_cells(), through that bed and radius's loads (the deep control's: its one load)."""
+    out = {}
+    for bed, r, f in plate_cells():
+        out.setdefault((bed, r), []).append(f)
+    return [(bed, r, sorted(loads)) for (bed, r), loads in out.items()]
+
+
 def plate_bed_params(bed):
     """(deep, depth_m or None, bed repeat) of a plate bed name."""
     if bed == "deep":
@@ -131,11 +143,16 @@ def plate_dir(bed, radius, load):
     return f"{RDIR}/plate/{bed}/radius{token(radius)}m_load{token(load)}N"
 
 
+def staircase_dir(bed, radius):
+    return f"{RDIR}/plate/{bed}/radius{token(radius)}m_staircase"
+
+
 def tire_dir(load, slip, repeat):
     return f"{RDIR}/tire/load{token(load)}N_slip{token(slip)}_rep{repeat}"
 
 
 PLATE_RUN = f"{RDIR}/plate/{{bed}}/radius{{radius}}m_load{{load}}N"
+PLATE_STAIRCASE = f"{RDIR}/plate/{{bed}}/radius{{radius}}m_staircase"
 TIRE_RUN = f"{RDIR}/tire/load{{load}}N_slip{{slip}}_rep{{repeat}}"
 TIRE_DROP = f"{RDIR}/tire_drops/load{{load}}N_rep{{repeat}}.npz"
 
@@ -153,7 +170,19 @@ def run_outputs(run_dir):
 
 
 def plate_summaries(wildcards=None):
+    """Every plate summary the protocol writes: one per staircase, or one per dead-load run."""
+    if PROTOCOL == "staircase":
+        return [f"{staircase_dir(bed, r)}/summary.json" for bed, r, _ in plate_staircases()]
     return [f"{plate_dir(*c)}/summary.json" for c in plate_cells()]
+
+
+def staircase_loads(wildcards):
+    """The loads of staircase (bed, radius) of the wildcards."""
+    r = design_value("plate_test.radii_m", wildcards.radius)
+    for bed, radius, loads in plate_staircases():
+        if bed == wildcards.bed and radius == r:
+            return [float(f) for f in loads]
+    raise ValueError(f"no plate staircase on bed {wildcards.bed!r} at radius {r:g} m in this design")
 
 
 def tire_summaries(wildcards=None):
@@ -205,11 +234,14 @@ RES = config["resources"]
 
 def representative_runs():
     """(plate run dir, tire run dir) shown in figures/dem_*_snapshot.png: the plate of smallest
-    radius under the largest load on the standard bed (the deepest sinkage), the tire at the middle
+    radius under the largest load on the standard bed (the deepest sinkage; a staircase's last
+    frame is under its top load, unloaded once when the unload step runs there), the tire at the middle
     load and middle slip of the design, repeat 0."""
     p, t = config["plate_test"], config["tire_test"]
     loads, slips = sorted(t["loads_N"]), sorted(t["slips"])
-    return (plate_dir("standard", min(p["radii_m"]), max(p["loads_N"])),
+    plate = (staircase_dir("standard", min(p["radii_m"])) if PROTOCOL == "staircase"
+             else plate_dir("standard", min(p["radii_m"]), max(p["loads_N"])))
+    return (plate,
             tire_dir(loads[len(loads) // 2], slips[len(slips) // 2], 0))
 
 

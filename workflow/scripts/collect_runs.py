@@ -1,5 +1,6 @@
 """Rules collect_plate_runs / collect_tire_runs: every run's summary.json in one table (one row per
-run, with its directory and its bed's bulk density); for the tire also the per-cell statistics."""
+run, a plate staircase's steps one row each, with its directory and its bed's bulk density); for
+the tire also the per-cell statistics."""
 
 from pathlib import Path
 
@@ -13,15 +14,18 @@ def main(snakemake):
         from tiresnow import artifacts
         from tiresnow.analysis import study as tables
 
+        from tiresnow.rigs.staircase import staircase_rows
+
         mine = study(snakemake)
-        kind = f"{snakemake.params.kind}_run"
+        staircase = snakemake.params.kind == "plate" and snakemake.params.protocol == "staircase"
+        kind = "plate_staircase" if staircase else f"{snakemake.params.kind}_run"
         summaries = []
         for path in snakemake.input.summaries:
             s = artifacts.read_summary(path, kind, mine)
-            s["run_dir"] = str(Path(path).parent)
+            extra = {"run_dir": str(Path(path).parent)}
             if snakemake.params.kind == "plate":
-                s["bed"] = Path(path).parent.parent.name  # plate/{bed}/radius..._load.../summary.json
-            summaries.append(s)
+                extra["bed"] = Path(path).parent.parent.name  # plate/{bed}/radius.../summary.json
+            summaries += [dict(r, **extra) for r in (staircase_rows(s) if staircase else [s])]
         beds = [artifacts.read_bed_info(p, mine) for p in snakemake.input.beds]
         if snakemake.params.kind == "plate":
             table = tables.plate_table(summaries)

@@ -1,0 +1,34 @@
+"""Rule plate_staircase: one plate load staircase (one bed and radius, every load). The rig writes
+timeseries.csv, summary.json and recording.rrd into the run directory, each atomically."""
+
+from pathlib import Path
+
+from _helpers import logged, rig_cfg, set_threads, study
+
+RULE = "plate_staircase"
+
+
+def main(snakemake):
+    with logged(snakemake) as log:
+        from tiresnow.artifacts import read_bed
+        from tiresnow.rigs import run_plate_staircase
+
+        cfg = rig_cfg(snakemake)
+        set_threads(snakemake.threads)
+        p = snakemake.params
+        bed = read_bed(snakemake.input.bed, study(snakemake), rig="plate")
+        out_dir = Path(snakemake.output.summary).parent
+        s = run_plate_staircase(cfg, bed, p.radius_m, p.loads_N, out_dir, progress=True)
+        log.info("plate r = %g m, staircase %s N: sinkage %s mm, %d of %d steps at rest, %.0f s wall", p.radius_m,
+                 "/".join(f"{f:g}" for f in s["loads_N"]), "/".join(f"{1e3 * z:.2f}" for z in s["sinkage_m"]),
+                 s["steps_at_rest"], len(s["loads_N"]), s["wall_time_s"])
+        missing = [f for f in snakemake.output if not Path(f).is_file()]
+        if missing:
+            raise RuntimeError(f"the plate rig did not write {missing}")
+
+
+if "snakemake" not in globals():
+    from _helpers import standalone
+
+    snakemake = standalone(RULE)
+main(snakemake)
