@@ -21,13 +21,14 @@ from pathlib import Path
 
 import numpy as np
 
-FORMAT_VERSION = 4  # 2: the sleeping grains' state (asleep, quiet); 3: quiet int32, the pair-step counters;
-#                    4: no stored time (it is step_count * dt)
+FORMAT_VERSION = 5  # 2: the sleeping grains' state (asleep, quiet); 3: quiet int32, the pair-step counters;
+#                    4: no stored time (it is step_count * dt); 5: the mirror images (tiresnow.dem.mirror)
 
 _PARTICLE = ("positions", "velocities", "angular_velocities", "forces", "torques", "external_forces", "radii",
              "masses", "materials_index", "fixed", "_pos_build", "asleep", "quiet")
 _BONDS = ("bonds_ij", "bonds_par", "bonds_state", "bonds_broken")
 _LISTS = ("start", "nbr", "hist", "rhist", "wstart", "wid", "whist", "wrhist")  # Lists' first 8 (the rest: map_bonds)
+_IMAGES = ("_img_src", "_img_code", "_img_sign", "_img_wsign")  # the particle arrays hold the images themselves
 _BODY = ("pos", "rot", "axis", "vel", "omega", "pos_build", "axis_build")
 _SCALARS = ("step_count", "n_rebuilds", "bonds_broken_total", "bonds_sintered_total", "asleep_sphere_steps",
             "pair_steps", "asleep_pair_steps")
@@ -45,6 +46,7 @@ def save(path, sim, meta=None, extra=None):
         sim._compute_forces_now()
     data = {f"p_{k}": getattr(sim, k) for k in _PARTICLE}
     data.update({f"bd_{k}": getattr(sim, k) for k in _BONDS})
+    data.update({f"i_{k}": getattr(sim, k) for k in _IMAGES})
     data.update({f"l_{k}": a for k, a in zip(_LISTS, sim._lists)})
     data.update({f"b_{k}": sim._b[k] for k in _BODY})
     data.update({f"s_{k}": np.asarray(getattr(sim, k)) for k in _SCALARS})
@@ -52,7 +54,7 @@ def save(path, sim, meta=None, extra=None):
     data["dt"] = np.asarray(sim.dt)
     data["domain"] = np.stack(sim.domain) if sim.domain is not None else np.full((2, 3), np.nan)
     data["observers"] = np.asarray([[o[1], o[2]] for o in sim._schedule()], dtype=np.int64).reshape(-1, 2)
-    data["counts"] = np.asarray([sim.n_particles, len(sim._p_mat), len(sim.bodies)], dtype=np.int64)
+    data["counts"] = np.asarray([sim.n_real, len(sim._p_mat), len(sim.bodies)], dtype=np.int64)
     for k, v in (extra or {}).items():
         data[f"x_{k}"] = np.asarray(v)
     path = Path(path)
@@ -95,10 +97,13 @@ def restore(path, sim, meta=None):
     path = Path(path)
     with _open(path) as z:
         _check_header(path, z, meta)
-        counts = [sim.n_particles, len(sim._p_mat), len(sim.bodies)]
+        counts = [sim.n_real, len(sim._p_mat), len(sim.bodies)]  # the images come with the state
         if z["counts"].tolist() != counts:
             raise CheckpointError(f"checkpoint {path}: (particles, planes, bodies) = {z['counts'].tolist()}, "
                                   f"the simulation has {counts}")
+        if bool(len(z["i__img_src"])) != bool(sim.mirror_codes):
+            raise CheckpointError(f"checkpoint {path}: written {'with' if len(z['i__img_src']) else 'without'} "
+                                  f"mirror planes, the simulation has {'them' if sim.mirror_codes else 'none'}")
         every = [o[1] for o in sim._schedule()]
         if z["observers"][:, 0].tolist() != every:
             raise CheckpointError(f"checkpoint {path}: observer intervals {z['observers'][:, 0].tolist()} steps, "
@@ -107,6 +112,10 @@ def restore(path, sim, meta=None):
             raise CheckpointError(f"checkpoint {path}: dt = {float(z['dt']):.6e} s, the simulation's is {sim.dt:.6e} s")
         for k in _PARTICLE + _BONDS:
             setattr(sim, k, z[f"p_{k}" if k in _PARTICLE else f"bd_{k}"].copy())
+        for k in _IMAGES:
+            setattr(sim, k, z[f"i_{k}"].copy())
+        n_real = sim.n_real
+        sim._img_index = {(int(i), int(c)): n_real + k for k, (i, c) in enumerate(zip(sim._img_src, sim._img_code))}
         sim._set_lists(*(z[f"l_{k}"].copy() for k in _LISTS))
         for k in _BODY:
             sim._b[k] = z[f"b_{k}"].copy()

@@ -27,6 +27,7 @@ import numpy as np
 from ._numba import FASTMATH, njit, prange
 from .bonds import map_bonds
 from .forces import compute_forces, sum_chunks, sum_walls
+from .mirror import update_images
 from .neighbors import build_pair_list, build_wall_list
 from .sleep import update_sleep
 from .state import Lists
@@ -117,12 +118,14 @@ def _bodies_drift(dt, b_pos, b_rot, b_vel, b_omega, b_axis):
 
 
 @njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
-def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, asleep, pos_build, disp2):
-    """First half-kick and drift of the awake spheres; ``disp2[i]`` = squared displacement since the last build."""
+def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inertia, asleep, pos_build, disp2,
+                n_real):
+    """First half-kick and drift of the awake real spheres (not the mirror images, from ``n_real``
+    on); ``disp2[i]`` = squared displacement since the last build."""
     half = 0.5 * dt
     for i in prange(pos.shape[0]):
         im = inv_mass[i]
-        if im > 0.0 and asleep[i] == 0:
+        if im > 0.0 and asleep[i] == 0 and i < n_real:
             for c in range(3):
                 vel[i, c] += half * (force[i, c] * im + gravity[c])
                 omega[i, c] += half * torque[i, c] * inv_inertia[i]
@@ -135,7 +138,7 @@ def _kick_drift(dt, gravity, pos, vel, omega, force, torque, inv_mass, inv_inert
 
 @njit(cache=True, parallel=True)  # no fast-math: LLVM folded isfinite() away under reassoc
 def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, omega, force, torque,
-                       inv_mass, inv_inertia, asleep, pos, domain_lo, domain_hi, v_max, bad):
+                       inv_mass, inv_inertia, asleep, pos, domain_lo, domain_hi, v_max, bad, n_real):
     """Sum the per-chunk force buffers (:func:`~tiresnow.dem.forces.sum_chunks`), second half-kick, optional background
     damping, and the health check (``bad[i]`` = status code). Returns the number of bad spheres."""
     half = 0.5 * dt
@@ -144,7 +147,7 @@ def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, o
     for i in prange(pos.shape[0]):
         sum_chunks(f_buf, t_buf, ext_force, force, torque, i)
         im = inv_mass[i]
-        if im > 0.0 and asleep[i] == 0:
+        if im > 0.0 and asleep[i] == 0 and i < n_real:
             for c in range(3):
                 vel[i, c] = (vel[i, c] + half * (force[i, c] * im + gravity[c])) * damp_factor
                 omega[i, c] = (omega[i, c] + half * torque[i, c] * inv_inertia[i]) * damp_factor
@@ -155,8 +158,8 @@ def _reduce_kick_check(dt, gravity, damp_factor, f_buf, t_buf, ext_force, vel, o
         code = 0
         if not (math.isfinite(v2) and math.isfinite(x + y + z)):
             code = STATUS_NONFINITE
-        elif (x < domain_lo[0] or x > domain_hi[0] or y < domain_lo[1] or y > domain_hi[1]
-              or z < domain_lo[2] or z > domain_hi[2]):
+        elif i < n_real and (x < domain_lo[0] or x > domain_hi[0] or y < domain_lo[1] or y > domain_hi[1]
+                             or z < domain_lo[2] or z > domain_hi[2]):  # (an image lies beyond its plane)
             code = STATUS_DOMAIN  # before the speed: an escape through a wall also flings it
         elif v2 > v2max:
             code = STATUS_SPEED
@@ -203,19 +206,23 @@ def advance(nsteps, step0, prm, P, W, B, BD, L, T, S, counters):
     bad = S.bad
     wall_out = S.wall_out
     t = step0 * dt
+    images = P.img_src.shape[0] > 0
+    n_real = pos.shape[0] - P.img_src.shape[0]
     for step in range(nsteps):
         _bodies_half_kick(t, half, gravity, B, wall_out, n_planes)
         _bodies_prescribe(t + half, B)
         _kick_drift(dt, gravity, pos, P.vel, P.omega, P.force, P.torque, P.inv_mass, P.inv_inertia,
-                    P.asleep, P.pos_build, disp2)
+                    P.asleep, P.pos_build, disp2, n_real)
+        if images:
+            update_images(pos, P.vel, P.omega, P.asleep, P.img_src, P.img_sign, P.img_wsign)
         _bodies_drift(dt, B.pos, B.rot, B.vel, B.omega, B.axis)
         t = (step0 + step + 1) * dt
         dmax = math.sqrt(disp2.max()) if disp2.shape[0] > 0 else 0.0
         if (2.0 * dmax > prm.skin
                 or dmax + _body_displacement(B.pos, B.axis, B.pos_build, B.axis_build, B.geom) > prm.body_skin):
-            start, nbr, hist, rhist = build_pair_list(pos, P.radius, prm.skin, rolling,
+            start, nbr, hist, rhist = build_pair_list(pos, P.radius, prm.skin, rolling, n_real,
                                                       L.start, L.nbr, L.hist, L.rhist)
-            wstart, wid, whist, wrhist = build_wall_list(pos, P.radius, prm.skin, prm.body_skin, rolling,
+            wstart, wid, whist, wrhist = build_wall_list(pos, P.radius, prm.skin, prm.body_skin, rolling, n_real,
                                                          W.point, W.normal, B.pos, B.axis, B.geom,
                                                          L.wstart, L.wid, L.whist, L.wrhist)
             pair_bond, orphans = map_bonds(start, nbr, BD.ij, BD.broken)
@@ -228,13 +235,17 @@ def advance(nsteps, step0, prm, P, W, B, BD, L, T, S, counters):
         if prm.sleep_steps > 0:
             counters[C_ASLEEP] += update_sleep(prm.sleep_speed, prm.sleep_steps, prm.sleep_body_distance,
                                                P, B, BD, L, S.stir)
+            if images:  # an image sleeps with its source (update_sleep keeps held spheres awake)
+                update_images(pos, P.vel, P.omega, P.asleep, P.img_src, P.img_sign, P.img_wsign)
         broken, skipped = compute_forces(P, W, B, BD, L, T, prm.rolling_model, prm.eta_r, dt,
                                          S.f_buf, S.t_buf, S.wall_buf)
         counters[C_BROKEN] += broken
         counters[C_PAIRS_ASLEEP] += skipped
         nbad = _reduce_kick_check(dt, gravity, prm.damp_factor, S.f_buf, S.t_buf, P.ext_force, P.vel, P.omega,
                                   P.force, P.torque, P.inv_mass, P.inv_inertia, P.asleep, pos, prm.domain_lo,
-                                  prm.domain_hi, prm.v_max, bad)
+                                  prm.domain_hi, prm.v_max, bad, n_real)
+        if images:
+            update_images(pos, P.vel, P.omega, P.asleep, P.img_src, P.img_sign, P.img_wsign)
         sum_walls(S.wall_buf, wall_out)
         _bodies_half_kick(t, half, gravity, B, wall_out, n_planes)
         _bodies_prescribe(t, B)

@@ -2,7 +2,7 @@
 
 Two lists are kept in CSR form (``start[i]:start[i+1]`` indexes particle i's entries):
 
-* the **pair list**: every j > i with |x_i - x_j| < r_i + r_j + skin;
+* the **pair list**: every j > i with |x_i - x_j| < r_i + r_j + skin (no pair of two mirror images);
 * the **wall list**: every plane or rigid body whose surface is closer than r_i + skin (planes)
   or r_i + body_skin (bodies) to particle i.
 
@@ -91,8 +91,10 @@ def _carry_history(i, key, k, old_start, old_ids, old_hist, old_rhist, hist, rhi
 
 
 @njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
-def build_pair_list(pos, radius, skin, rolling, old_start, old_nbr, old_hist, old_rhist):
+def build_pair_list(pos, radius, skin, rolling, n_real, old_start, old_nbr, old_hist, old_rhist):
     """Half Verlet list (j > i) within r_i + r_j + skin, histories transferred from the old list.
+    Spheres from ``n_real`` on are mirror images (:mod:`tiresnow.dem.mirror`): no pair of two
+    images is listed (their rows are empty).
 
     Returns ``(start, nbr, hist, rhist)``; ``rhist`` has one row per entry when ``rolling``
     (the EPSD law keeps a rolling-torque history), else a single unused row.
@@ -102,7 +104,7 @@ def build_pair_list(pos, radius, skin, rolling, old_start, old_nbr, old_hist, ol
     cell_size = _cell_size(pos, 2.0 * rmax + skin)
     lo, dims, cstart, members = _bin_particles(pos, cell_size)
     counts = np.zeros(n + 1, dtype=np.int64)
-    for i in prange(n):
+    for i in prange(n_real):
         counts[i + 1] = _scan(i, pos, radius, skin, lo, dims, cell_size, cstart, members,
                               counts, False, 0, old_start, old_nbr, old_hist, old_rhist,
                               old_nbr, old_hist, old_rhist)
@@ -111,7 +113,7 @@ def build_pair_list(pos, radius, skin, rolling, old_start, old_nbr, old_hist, ol
     nbr = np.empty(total, dtype=np.int32)
     hist = np.zeros((total, HIST_WIDTH))
     rhist = np.zeros((total if rolling else 1, 3))
-    for i in prange(n):
+    for i in prange(n_real):
         _scan(i, pos, radius, skin, lo, dims, cell_size, cstart, members, counts, True, start[i],
               old_start, old_nbr, old_hist, old_rhist, nbr, hist, rhist)
     return start, nbr, hist, rhist
@@ -155,14 +157,15 @@ def _scan(i, pos, radius, skin, lo, dims, cell_size, cstart, members, counts, wr
 
 
 @njit(fastmath=FASTMATH, cache=True, parallel=True, error_model="numpy")
-def build_wall_list(pos, radius, skin, body_skin, rolling, p_point, p_normal, b_pos, b_axis, b_geom,
+def build_wall_list(pos, radius, skin, body_skin, rolling, n_real, p_point, p_normal, b_pos, b_axis, b_geom,
                     old_start, old_wid, old_hist, old_rhist):
-    """Wall list (planes then bodies) with history transfer; returns ``(start, wid, hist, rhist)``."""
+    """Wall list (planes then bodies) with history transfer; returns ``(start, wid, hist, rhist)``.
+    Mirror images (spheres from ``n_real`` on) meet no wall or body (their rows are empty)."""
     n = pos.shape[0]
     n_planes = p_point.shape[0]
     n_walls = n_planes + b_pos.shape[0]
     counts = np.zeros(n + 1, dtype=np.int64)
-    for i in prange(n):
+    for i in prange(n_real):
         m = 0
         for w in range(n_walls):
             if _wall_near(i, w, pos, radius, skin, body_skin, p_point, p_normal, b_pos, b_axis, b_geom):
@@ -175,7 +178,7 @@ def build_wall_list(pos, radius, skin, body_skin, rolling, p_point, p_normal, b_
     rhist = np.zeros((total if rolling else 1, 3))
     have_old = old_start.shape[0] == n + 1
     copy_rolling = rolling and old_rhist.shape[0] == old_wid.shape[0]
-    for i in prange(n):
+    for i in prange(n_real):
         k = start[i]
         for w in range(n_walls):
             if _wall_near(i, w, pos, radius, skin, body_skin, p_point, p_normal, b_pos, b_axis, b_geom):

@@ -17,6 +17,12 @@
 The spheres are stored in cell order (sorted along z, y, x cells of one diameter) so that
 neighbours are close in memory. Same arguments and seed => the same bed, bit for bit, for a
 given ``n_chunks``.
+
+With ``mirror`` planes (``"y"``: y = 0, ``"x"``: x = 0; :mod:`tiresnow.dem.mirror`) the box's wall
+on that side is a mirror plane done with images instead: the bed is one half (or quarter) of a
+mirror-symmetric bed, packed and bonded with its images, so the packing and the bond network are
+continuous across the plane. A bond to an image is stored as the pair (grain, source grain) with
+the image's reflection code (:attr:`Bed.bond_codes`).
 """
 
 from __future__ import annotations
@@ -42,7 +48,9 @@ class PackingError(ValueError):
 
 @dataclass
 class Bed:
-    """A settled bed (SI). ``bond_pairs`` (B, 2) are the sphere pairs glued at bonding time."""
+    """A settled bed (SI). ``bond_pairs`` (B, 2) are the sphere pairs glued at bonding time;
+    ``bond_codes`` (B,) the reflection code of each pair's second grain (0: the grain itself; else
+    its image across the bed's ``mirror`` planes, :mod:`tiresnow.dem.mirror`)."""
 
     positions: np.ndarray
     radii: np.ndarray
@@ -54,6 +62,13 @@ class Bed:
     seed: int = 0
     settle_time: float = 0.0   # simulated time spent settling [s]
     base: dict | None = None   # the floor condition the bed is for (tiresnow.rigs.base; None: packed before bases)
+    mirror: tuple = ()         # the mirror planes it was packed with ("x", "y"): the box's sides there
+    bond_codes: np.ndarray = None
+
+    def __post_init__(self):
+        if self.bond_codes is None:
+            self.bond_codes = np.zeros(len(self.bond_pairs), dtype=np.int64)
+        self.mirror = tuple(self.mirror)
 
     @property
     def n_particles(self):
@@ -81,16 +96,44 @@ class Bed:
         return self.packing_fraction() * self.material.density
 
     def add_to(self, sim: Simulation, material=0, walls=True, wall_material=None, offset=(0.0, 0.0, 0.0)):
-        """Put this bed into ``sim``: spheres, the box walls (floor + 4 sides), intact bonds.
-
-        Returns the sphere indices. Bonds are re-glued at their stored pairs with zero initial load.
-        """
-        idx = sim.add_spheres(self.positions + np.asarray(offset), self.radii, material=material)
+        """Put this bed into ``sim``: spheres, the box walls (floor + 4 sides, a mirror plane where
+        the bed has one), intact bonds. Returns the sphere indices. Bonds are re-glued at their
+        stored pairs with zero initial load."""
+        idx = self.add_spheres(sim, material, offset)
         if walls:
-            box_walls(sim, self.size, material if wall_material is None else wall_material, offset)
-        if self.bond_model is not None and len(self.bond_pairs):
-            sim.add_bonds(self.bond_model, pairs=self.bond_pairs + idx[0])
+            box_walls(sim, self.size, material if wall_material is None else wall_material, offset, mirror=self.mirror)
+        self.add_bonds(sim, idx)
         return idx
+
+    def add_spheres(self, sim: Simulation, material=0, offset=(0.0, 0.0, 0.0)):
+        """The bed's grains into ``sim``; returns their indices. The mirror planes come with the
+        bonds (:meth:`add_bonds`), so spheres of the same side (a base's anchors) may follow."""
+        off = np.asarray(offset, float)
+        for p in self.mirror:
+            if off["xy".index(p)] != 0.0:
+                raise ValueError(f"offset {tuple(offset)}: a bed with a mirror plane at {p} = 0 is placed unshifted "
+                                 f"along {p}")
+        return sim.add_spheres(self.positions + off, self.radii, material=material)
+
+    def add_bonds(self, sim: Simulation, idx, pairs=None, codes=None):
+        """The bed's mirror planes (if any, and not yet in ``sim``) and its bonds onto the grains
+        ``idx`` (:meth:`add_spheres`); ``pairs``/``codes``: a subset of the bonds instead."""
+        pairs = self.bond_pairs if pairs is None else pairs
+        codes = self.bond_codes if codes is None else codes
+        if self.mirror and not sim.mirror_codes:
+            sim.add_mirror_planes(self.mirror)
+        if self.bond_model is None or not len(pairs):
+            return
+        i = idx[pairs[:, 0]]
+        j = idx[pairs[:, 1]]
+        img = codes > 0
+        if img.any():
+            j = j.copy()
+            j[img] = [sim.image_index(a, c) for a, c in zip(j[img].tolist(), codes[img].tolist())]
+            if (j < 0).any():
+                raise ValueError("bed: a bond across a mirror plane has no image in the simulation (the band "
+                                 "is narrower than when the bed was packed)")
+        sim.add_bonds(self.bond_model, pairs=np.stack([i, j], axis=1))
 
     def save(self, path, provenance=None):
         """Write the bed to ``path`` (npz with a JSON metadata record); ``provenance``: the
@@ -98,11 +141,11 @@ class Bed:
         (read by :func:`tiresnow.artifacts.read_bed`)."""
         meta = {"size": list(self.size), "height": self.height, "material": asdict(self.material),
                 "bond_model": None if self.bond_model is None else asdict(self.bond_model),
-                "seed": self.seed, "settle_time": self.settle_time, "base": self.base}
+                "seed": self.seed, "settle_time": self.settle_time, "base": self.base, "mirror": list(self.mirror)}
         extra = {} if provenance is None else {"provenance_json": np.array(json.dumps(provenance, sort_keys=True))}
         with open(path, "wb") as fh:
-            np.savez_compressed(fh, positions=self.positions, radii=self.radii,
-                                bond_pairs=self.bond_pairs, meta=np.array(json.dumps(meta)), **extra)
+            np.savez_compressed(fh, positions=self.positions, radii=self.radii, bond_pairs=self.bond_pairs,
+                                bond_codes=self.bond_codes, meta=np.array(json.dumps(meta)), **extra)
 
 
 def load_bed(path) -> Bed:
@@ -112,18 +155,23 @@ def load_bed(path) -> Bed:
         return Bed(positions=data["positions"], radii=data["radii"], size=tuple(meta["size"]),
                    height=meta["height"], material=Material(**meta["material"]),
                    bond_pairs=data["bond_pairs"],
+                   bond_codes=data["bond_codes"] if "bond_codes" in data else None,
                    bond_model=None if meta["bond_model"] is None else BondModel(**meta["bond_model"]),
-                   seed=meta["seed"], settle_time=meta["settle_time"], base=meta.get("base"))
+                   seed=meta["seed"], settle_time=meta["settle_time"], base=meta.get("base"),
+                   mirror=tuple(meta.get("mirror", ())))
 
 
-def box_walls(sim, size, material=0, offset=(0.0, 0.0, 0.0)):
-    """Floor z = 0 and four side walls of a ``size = (lx, ly)`` box, normals pointing inwards."""
+def box_walls(sim, size, material=0, offset=(0.0, 0.0, 0.0), mirror=()):
+    """Floor z = 0 and four side walls of a ``size = (lx, ly)`` box, normals pointing inwards; no
+    wall at x = 0 or y = 0 where ``mirror`` names that plane (a mirror plane stands there)."""
     ox, oy, oz = offset
     lx, ly = size
     sim.add_plane((ox, oy, oz), (0, 0, 1), material)
-    sim.add_plane((ox, oy, oz), (1, 0, 0), material)
+    if "x" not in mirror:
+        sim.add_plane((ox, oy, oz), (1, 0, 0), material)
     sim.add_plane((ox + lx, oy, oz), (-1, 0, 0), material)
-    sim.add_plane((ox, oy, oz), (0, 1, 0), material)
+    if "y" not in mirror:
+        sim.add_plane((ox, oy, oz), (0, 1, 0), material)
     sim.add_plane((ox, oy + ly, oz), (0, -1, 0), material)
 
 
@@ -152,10 +200,10 @@ def _settle(sim, settle_speed, max_time, chunk=0.01, progress=None):
     """Run until the rms speed is below ``settle_speed`` [m/s] (or ``max_time``); returns
     ``(time run [s], final rms speed [m/s])``."""
     t0 = sim.time
-    n = sim.n_particles
+    n = sim.n_real
     while sim.time - t0 < max_time:
         sim.run(chunk)
-        vrms = math.sqrt(2.0 * kinetic_energy(sim) / sim.masses.sum())
+        vrms = math.sqrt(2.0 * kinetic_energy(sim) / sim.masses[: sim.n_real].sum())
         if progress:
             progress(f"settling t={sim.time - t0:.3f} s  v_rms={vrms:.2e} m/s  N={n}")
         if vrms < settle_speed:
@@ -175,7 +223,7 @@ def _check_rest(vrms, settle_speed, max_settle_time, material):
 def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, seed=0,
              bond_model: BondModel | None = None, cohesion_while_forming=True, fill_ratio=1.15,
              settle_speed=2e-3, max_settle_time=1.5, background_damping=10.0, rolling_model="cdt",
-             removed_fraction=0.0, n_chunks=None, progress=None) -> Bed:
+             removed_fraction=0.0, n_chunks=None, progress=None, mirror=()) -> Bed:
     """Build a settled (optionally bonded) snow bed; see the module docstring.
 
     Args:
@@ -194,7 +242,10 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
             the rigs' runs; it speeds up settling and leaves the static state unchanged).
         removed_fraction: fraction of the settled grains removed before bonding, in [0, 0.6)
             (step 5; needs a ``bond_model``).
+        mirror: the box's sides at x = 0 / y = 0 that are mirror planes (``"x"``, ``"y"``; module
+            docstring) instead of walls.
     """
+    mirror = tuple(sorted(set(mirror)))
     lx, ly = (float(s) for s in size)
     if not (lx > 0 and ly > 0 and height > 0 and radius > 0):
         raise ValueError("pack_bed: size, height and radius must be > 0 metres")
@@ -229,15 +280,18 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
         sim = Simulation([form_mat], rolling_model=rolling_model, domain=domain,
                          background_damping=background_damping, n_chunks=n_chunks)
         sim.add_spheres(p, r)
-        box_walls(sim, (lx, ly))
+        if mirror:
+            sim.add_mirror_planes(mirror)
+        box_walls(sim, (lx, ly), mirror=mirror)
         return sim
 
     sim = new_sim(pos, radii)
     t_settle, _ = _settle(sim, settle_speed, max_settle_time, progress=progress)
-    keep = sim.positions[:, 2] + sim.radii <= height
-    if keep.sum() == 0 or (sim.positions[:, 2] + sim.radii).max() < height:
+    real = slice(0, sim.n_real)
+    keep = sim.positions[real, 2] + sim.radii[real] <= height
+    if keep.sum() == 0 or (sim.positions[real, 2] + sim.radii[real]).max() < height:
         raise PackingError(f"pack_bed: the settled bed is lower than height={height} m; raise fill_ratio")
-    pos, radii = sim.positions[keep], sim.radii[keep]
+    pos, radii = sim.positions[real][keep], sim.radii[real][keep]
     order = _cell_order(pos, 2 * rmax)
     sim = new_sim(pos[order], radii[order])
     t_rest, vrms = _settle(sim, settle_speed, max_settle_time, progress=progress)
@@ -245,12 +299,12 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
     _check_rest(vrms, settle_speed, max_settle_time, material)
     pairs = np.zeros((0, 2), dtype=np.int64)
     if removed_fraction > 0:
-        keep = rng.random(sim.n_particles) >= removed_fraction
-        pos, radii = sim.positions[keep], sim.radii[keep]
+        keep = rng.random(sim.n_real) >= removed_fraction
+        pos, radii = sim.positions[: sim.n_real][keep], sim.radii[: sim.n_real][keep]
         sim = new_sim(pos, radii)
         sim.add_bonds(bond_model)
-        bonded = np.zeros(sim.n_particles, bool)
-        bonded[sim.bonds_ij.reshape(-1)] = True
+        bonded = np.zeros(sim.n_real, bool)
+        bonded[_real_pairs(sim, sim.bonds_ij)[0].reshape(-1)] = True  # a bond to an image bonds its source too
         if not bonded.all():  # a grain with no neck would fall through the skeleton
             sim = new_sim(pos[bonded], radii[bonded])
             sim.add_bonds(bond_model)
@@ -261,5 +315,20 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
     elif bond_model is not None:
         sim.add_bonds(bond_model)
         pairs = sim.bonds_ij.copy()
-    return Bed(positions=sim.positions.copy(), radii=sim.radii.copy(), size=(lx, ly), height=float(height),
-               material=material, bond_pairs=pairs, bond_model=bond_model, seed=seed, settle_time=t_settle)
+    pairs, codes = _real_pairs(sim, pairs)
+    n = sim.n_real
+    return Bed(positions=sim.positions[:n].copy(), radii=sim.radii[:n].copy(), size=(lx, ly), height=float(height),
+               material=material, bond_pairs=pairs, bond_model=bond_model, seed=seed, settle_time=t_settle,
+               mirror=mirror, bond_codes=codes)
+
+
+def _real_pairs(sim, pairs):
+    """Bond pairs of ``sim`` as (pairs of real grains, reflection code of each second grain): a pair
+    with an image becomes (grain, the image's source) and its code (:attr:`Bed.bond_codes`)."""
+    pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2).copy()
+    codes = np.zeros(len(pairs), dtype=np.int64)
+    img = pairs[:, 1] >= sim.n_real
+    k = pairs[img, 1] - sim.n_real
+    pairs[img, 1] = sim._img_src[k]
+    codes[img] = sim._img_code[k]
+    return pairs, codes

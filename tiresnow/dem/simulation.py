@@ -15,6 +15,10 @@ The state lives in flat numpy arrays (SI units) that the compiled kernels update
 ``asleep``             (N,)       1 for a sleeping sphere (not integrated, :mod:`tiresnow.dem.sleep`)
 =====================  =========  ==========================================================
 
+With mirror planes (:meth:`Simulation.add_mirror_planes`, :mod:`tiresnow.dem.mirror`) the last
+spheres are images of real ones: ``n_real`` are the simulated spheres, and every measurement of
+the bed reads ``[:n_real]``.
+
 The run loop (:meth:`Simulation.run`) advances in compiled chunks between the calls of updaters
 (callables that change the state between steps, :meth:`Simulation.add_updater`, e.g. pressure
 sintering, :mod:`tiresnow.dem.sintering`) and observers (callables that only read it).
@@ -38,6 +42,7 @@ from .bonds import N_PAR, BondModel, find_bond_pairs, make_bonds, map_bonds
 from .contact import ROLLING_MODELS
 from .forces import allocate_buffers, compute_forces, reduce_buffers
 from .materials import Material, contact_table
+from .mirror import AXES, CODES, signs, update_images
 from .neighbors import build_pair_list, build_wall_list, empty_lists, pad_start
 from .sintering import PressureSintering
 from .sleep import SleepCriterion
@@ -157,6 +162,14 @@ class Simulation:
         self.asleep = np.zeros(0, dtype=np.uint8)
         self.quiet = np.zeros(0, dtype=np.int32)
 
+        self.mirror_codes = ()   # the mirror planes' reflection bits (tiresnow.dem.mirror), once added
+        self.mirror_band = 0.0
+        self._img_src = np.zeros(0, dtype=np.int64)
+        self._img_code = np.zeros(0, dtype=np.int64)
+        self._img_sign = np.zeros((0, 3))
+        self._img_wsign = np.zeros((0, 3))
+        self._img_index = {}     # (source, code) -> image index
+
         self._p_point = np.zeros((0, 3))
         self._p_normal = np.zeros((0, 3))
         self._p_mat = np.zeros(0, dtype=np.int64)
@@ -177,7 +190,8 @@ class Simulation:
     # ------------------------------------------------------------------ building
     def add_spheres(self, positions, radii, material=0, velocities=None, angular_velocities=None,
                     fixed=False):
-        """Add spheres; returns their indices (an int array).
+        """Add spheres; returns their indices (an int array). Not after mirror planes (their images
+        are the last spheres).
 
         Args:
             positions: (K, 3) centres [m].
@@ -186,6 +200,11 @@ class Simulation:
             velocities, angular_velocities: (K, 3) initial values [m/s, rad/s] (default 0).
             fixed: held in place (infinite mass), scalar or (K,).
         """
+        if self.mirror_codes:
+            raise ValueError("add_spheres: add the spheres before the mirror planes (their images come last)")
+        return self._add_spheres(positions, radii, material, velocities, angular_velocities, fixed)
+
+    def _add_spheres(self, positions, radii, material=0, velocities=None, angular_velocities=None, fixed=False):
         pos = np.asarray(positions, dtype=float).reshape(-1, 3)
         k = len(pos)
         rad = np.broadcast_to(np.asarray(radii, dtype=float), (k,)).copy()
@@ -214,6 +233,101 @@ class Simulation:
         self.quiet = np.concatenate([self.quiet, np.zeros(k, dtype=np.int32)])
         self._invalidate(particles_changed=True)
         return np.arange(n0, n0 + k)
+
+    def add_mirror_planes(self, planes, band=None):
+        """Make the coordinate planes ``planes`` (``"x"``: x = 0, ``"y"``: y = 0, or both) mirror
+        planes done with images (:mod:`tiresnow.dem.mirror`): the real spheres, all added before,
+        must lie on their positive side. ``band`` [m]: spheres whose centre is nearer a plane get an
+        image; default 4 r_max + skin (twice the reach of a pair with an image, so a sphere must
+        move 2 r_max within one chunk to outrun it). Call once, before bonds across the planes are
+        added (:meth:`image_index` names an image for a bond pair); returns the images' count."""
+        if self.mirror_codes:
+            raise ValueError("add_mirror_planes: already added")
+        planes = [planes] if isinstance(planes, str) else list(planes)
+        if not planes or any(p not in AXES for p in planes) or len(set(planes)) != len(planes):
+            raise ValueError(f"planes: one or both of {sorted(AXES)}, got {planes!r}")
+        if not len(self.radii):
+            raise ValueError("add_mirror_planes: add the spheres first")
+        for p in planes:
+            c = AXES[p] - 1
+            if self.positions[:, c].min() < 0.0:
+                raise ValueError(f"add_mirror_planes: the spheres must lie on the positive side of {p} = 0 "
+                                 f"(the smallest {p} is {self.positions[:, c].min():.4g} m)")
+        reach = 2.0 * float(self.radii.max()) + self.skin
+        band = 2.0 * float(self.radii.max()) + reach if band is None else float(band)
+        if not band > reach:
+            raise ValueError(f"band must exceed 2 r_max + skin = {reach:.4g} m (a pair with an image reaches "
+                             f"that far), got {band!r}")
+        bits = [AXES[p] for p in planes]
+        self.mirror_codes = tuple(sorted(set(bits + ([3] if len(bits) == 2 else []))))
+        self.mirror_band = band
+        return self._maintain_images(check=False)
+
+    @property
+    def n_real(self):
+        """The simulated spheres (all but the mirror images, which are the last ones)."""
+        return len(self.radii) - len(self._img_src)
+
+    def image_index(self, source, code):
+        """Index of the image of real sphere ``source`` by reflection ``code`` (1: x = 0, 2: y = 0,
+        3: both; :mod:`tiresnow.dem.mirror`), or -1 if it has none (outside the band)."""
+        return self._img_index.get((int(source), int(code)), -1)
+
+    def _plane_distance(self, code):
+        """Distance [m] of each real sphere's centre from the planes of ``code`` (the larger of two)."""
+        x = self.positions[: self.n_real]
+        if code == 3:
+            return np.maximum(x[:, 0], x[:, 1])
+        return x[:, code - 1].copy()
+
+    def _maintain_images(self, check=True):
+        """Give every real sphere within the band its images (:meth:`add_mirror_planes`); with
+        ``check``, first refuse a state where a sphere crossed a plane or came within a pair's reach
+        of one without its image. Returns the images added."""
+        if not self.mirror_codes:
+            return 0
+        n_real = self.n_real
+        reach = 2.0 * float(self.radii[:n_real].max()) + self.skin
+        new_src, new_code = [], []
+        for code in self.mirror_codes:
+            d = self._plane_distance(code)
+            have = np.zeros(n_real, bool)
+            have[self._img_src[self._img_code == code]] = True
+            if check:
+                crossed = np.flatnonzero(d < 0.0) if code != 3 else np.zeros(0, np.int64)
+                outran = np.flatnonzero((d < reach) & ~have)
+                for bad, what in ((crossed, "crossed"), (outran, "came within a pair's reach (2 r_max + skin) of")):
+                    if len(bad):
+                        i = int(bad[0])
+                        raise HealthError(f"mirror plane: sphere {i} {what} the plane{'s' if code == 3 else ''} "
+                                          f"{['x', 'y', 'x, y'][code - 1]} = 0 at "
+                                          f"t={self.time:.6g} s (x={self.positions[i].tolist()}) without its image; "
+                                          f"band {self.mirror_band:.4g} m" + (": raise the band or shorten the chunks"
+                                                                              if what != "crossed" else ""))
+            add = np.flatnonzero((d < self.mirror_band) & ~have)
+            new_src.append(add)
+            new_code.append(np.full(len(add), code, dtype=np.int64))
+        src = np.concatenate(new_src)
+        if not len(src):
+            return 0
+        code = np.concatenate(new_code)
+        sgn = np.stack([signs(c)[0] for c in code])
+        wsg = np.stack([signs(c)[1] for c in code])
+        forces_valid = self._forces_valid
+        first = self._add_spheres(self.positions[src] * sgn, self.radii[src], self.materials_index[src],
+                                  self.velocities[src] * sgn, self.angular_velocities[src] * wsg)[0]
+        self.asleep[first:] = self.asleep[src]
+        for k, (i, c) in enumerate(zip(src.tolist(), code.tolist())):
+            self._img_index[(i, c)] = first + k
+        self._img_src = np.concatenate([self._img_src, src])
+        self._img_code = np.concatenate([self._img_code, code])
+        self._img_sign = np.concatenate([self._img_sign, sgn])
+        self._img_wsign = np.concatenate([self._img_wsign, wsg])
+        if forces_valid and check:
+            # the new images touch nothing yet (their sources are beyond a pair's reach of the plane):
+            # their loads are zero and every other load stands, so the step goes on without a re-evaluation
+            self._forces_valid = True
+        return len(src)
 
     def add_plane(self, point, normal, material=0):
         """Add an infinite wall through ``point`` whose unit ``normal`` points into the domain."""
@@ -433,9 +547,12 @@ class Simulation:
         if old is None:
             s0, n0, h0, r0 = empty_lists()
             old = (s0, n0, h0, r0, s0, n0, h0, r0)
-        start, nbr, hist, rhist = build_pair_list(self.positions, self.radii, self.skin, rolling, *old[:4])
+        update_images(self.positions, self.velocities, self.angular_velocities, self.asleep, self._img_src,
+                      self._img_sign, self._img_wsign)
+        n_real = self.n_real
+        start, nbr, hist, rhist = build_pair_list(self.positions, self.radii, self.skin, rolling, n_real, *old[:4])
         b = self._b
-        wlists = build_wall_list(self.positions, self.radii, self.skin, self.body_skin, rolling,
+        wlists = build_wall_list(self.positions, self.radii, self.skin, self.body_skin, rolling, n_real,
                                  self._p_point, self._p_normal, b["pos"], b["axis"], b["geom"], *old[4:8])
         self._set_lists(start, nbr, hist, rhist, *wlists)
         self._pos_build = self.positions.copy()
@@ -461,19 +578,26 @@ class Simulation:
         bufs = getattr(self, "_bufs", None)
         if bufs is None or bufs[0].shape[1] != len(self.radii) or bufs[2].shape[1] != nw:
             self._bufs = allocate_buffers(len(self.radii), nw, self.n_chunks)
-            self.wall_loads = np.zeros((nw, 12))
+            if getattr(self, "wall_loads", None) is None or self.wall_loads.shape[0] != nw:  # new spheres alone keep them
+                self.wall_loads = np.zeros((nw, 12))
         return self._bufs
 
     def _inv(self):
-        inv_mass = np.where(self.fixed, 0.0, 1.0 / self.masses)
-        inv_inertia = np.where(self.fixed, 0.0, 1.0 / (0.4 * self.masses * self.radii**2))
+        """Inverse masses and moments of inertia (0: a fixed sphere). A mirror image has its
+        source's, so a pair's dashpots see the whole domain's masses; the integrator never moves an
+        image (it is set from its source, :mod:`tiresnow.dem.mirror`)."""
+        held = self.fixed.copy()
+        held[self.n_real:] = self.fixed[self._img_src]
+        inv_mass = np.where(held, 0.0, 1.0 / self.masses)
+        inv_inertia = np.where(held, 0.0, 1.0 / (0.4 * self.masses * self.radii**2))
         return inv_mass, inv_inertia
 
     # the records the compiled step reads (tiresnow.dem.state); they share the arrays above
     def _particles(self, inv_mass, inv_inertia):
         return Particles(self.positions, self.velocities, self.angular_velocities, self.forces, self.torques,
                          self.external_forces, self.radii, self.masses, inv_mass, inv_inertia,
-                         self.materials_index, self._pos_build, self.asleep, self.quiet)
+                         self.materials_index, self._pos_build, self.asleep, self.quiet, self._img_src,
+                         self._img_sign, self._img_wsign)
 
     def _planes(self):
         return Planes(self._p_point, self._p_normal, self._p_mat)
@@ -491,6 +615,8 @@ class Simulation:
 
     def _compute_forces_now(self):
         """Evaluate the loads at the current state (used once before the first step)."""
+        update_images(self.positions, self.velocities, self.angular_velocities, self.asleep, self._img_src,
+                      self._img_sign, self._img_wsign)
         self._ensure_lists()
         f_buf, t_buf, w_buf = self._buffers()
         broken, _ = compute_forces(
@@ -554,6 +680,11 @@ class Simulation:
             n = chunk_end - self.step_count
             if n > 0:
                 self._advance(n, prm, inv_mass, inv_inertia, scratch)
+                if self.mirror_codes and self._maintain_images():  # new images: new array sizes
+                    inv_mass, inv_inertia = self._inv()
+                    m = len(self.radii)
+                    scratch = Scratch(*self._buffers(), self.wall_loads, np.zeros(m), np.zeros(m, dtype=np.int64),
+                                      np.zeros(m, dtype=np.uint8))
             for obs in self._schedule():
                 if obs[2] <= self.step_count:
                     obs[2] = self.step_count + obs[1]
@@ -596,13 +727,13 @@ class Simulation:
 
     @property
     def n_asleep(self):
-        """Number of spheres asleep now (:mod:`tiresnow.dem.sleep`; fixed spheres never sleep)."""
-        return int(self.asleep.sum())
+        """Number of real spheres asleep now (:mod:`tiresnow.dem.sleep`; fixed spheres never sleep)."""
+        return int(self.asleep[: self.n_real].sum())
 
     def asleep_fraction(self):
-        """Mean fraction of the free (not fixed) spheres asleep over the steps run so far (0 without
-        sleeping)."""
-        free = self.n_particles - int(self.fixed.sum())
+        """Mean fraction of the free (not fixed) real spheres asleep over the steps run so far (0
+        without sleeping)."""
+        free = self.n_real - int(self.fixed[: self.n_real].sum())
         return self.asleep_sphere_steps / (free * self.step_count) if self.step_count and free else 0.0
 
     def asleep_pair_fraction(self):

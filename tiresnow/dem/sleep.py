@@ -143,8 +143,10 @@ def update_sleep(speed, rest_steps, body_distance, P, B, BD, L, stir):
             stir[j] |= STIRRED
     dozing = 0
     inv_mass = P.inv_mass
+    n_real = n - P.img_src.shape[0]
     for i in range(n):
-        if inv_mass[i] == 0.0:  # a fixed sphere (a base's anchor) is never integrated: it does not sleep
+        if inv_mass[i] == 0.0 or i >= n_real:  # a fixed sphere (a base's anchor) is never integrated: it does
+            # not sleep; a mirror image sleeps with its source (tiresnow.dem.mirror.update_images)
             asleep[i] = 0
             continue
         if asleep[i]:

@@ -16,7 +16,9 @@ Particles      ``pos, vel, omega, force, torque`` (N, 3) [m, m/s, rad/s, N, N m]
                ``inv_mass, inv_inertia`` (N,) (0: fixed sphere) [1/kg, 1/(kg m^2)];
                ``material`` (N,) int64; ``pos_build`` (N, 3) centres at the last list build [m];
                ``asleep`` (N,) uint8 (1: not integrated, :mod:`tiresnow.dem.sleep`), ``quiet``
-               (N,) int32 steps spent at rest
+               (N,) int32 steps spent at rest; the mirror images (:mod:`tiresnow.dem.mirror`), the
+               last K spheres: ``img_src`` (K,) int64 each one's source sphere, ``img_sign`` (K, 3)
+               its position's and velocity's sign per axis, ``img_wsign`` (K, 3) its spin's
 Planes         ``point, normal`` (P, 3) [m, -] (unit normal into the domain); ``mat`` (P,) int64
 Bodies         ``pos`` (B, 3), ``rot`` (B, 3, 3) local->world, ``axis`` (B, 3) (rot's 3rd column),
                ``vel, omega`` (B, 3); ``geom`` (B, 3) radius, half-width, edge radius [m];
@@ -59,7 +61,7 @@ from collections import namedtuple
 import numpy as np
 
 Particles = namedtuple("Particles", "pos vel omega force torque ext_force radius mass inv_mass inv_inertia "
-                                    "material pos_build asleep quiet")
+                                    "material pos_build asleep quiet img_src img_sign img_wsign")
 Planes = namedtuple("Planes", "point normal mat")
 Bodies = namedtuple("Bodies", "pos rot axis vel omega geom mat inv_mass inv_inertia free gravity damping "
                               "vt_t vt_v vt_n ld_t ld_v ld_n pos_build axis_build")
