@@ -315,7 +315,7 @@ properties:
         maximum: 1000.0
         default: 10.0
       symmetry:
-        description: "Simulated domain: none (the whole bed) or quarter (two frictionless mirror walls through the plate axis; it biases the sinkage, measured in docs/domain.md)."
+        description: "Simulated domain: none (the whole bed) or quarter (one quarter, with mirror planes through the plate axis done with images, tiresnow.dem.mirror: contacts and bonds across them; measured against the whole bed in docs/domain.md)."
         type: string
         enum: [none, quarter]
         default: none
@@ -473,7 +473,7 @@ properties:
         maximum: 1000.0
         default: 20.0
       symmetry:
-        description: "Simulated domain: none (the whole width) or half (a frictionless mirror wall in the tire mid-plane; it biases the sinkage, measured in docs/domain.md)."
+        description: "Simulated domain: none (the whole width) or half (one half, with a mirror plane in the tire mid-plane done with images, tiresnow.dem.mirror: contacts and bonds across it; measured against the whole width in docs/domain.md)."
         type: string
         enum: [none, half]
         default: none
@@ -980,7 +980,7 @@ properties:
         maximum: 10.0
         default: 0.6
       plate_symmetry:
-        description: "none | quarter: the calibration plates on the full bed or on a mirrored quarter (cheaper, biased: docs/domain.md)."
+        description: "none | quarter: the calibration plates on the full bed or on a quarter with mirror planes (images; docs/domain.md)."
         type: string
         enum: [none, quarter]
         default: none

@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 
 from tiresnow.analysis.tables import plate_table
+from tiresnow.artifacts import read_summary
 
 from tiresnow.checks import load_config
 from tiresnow.rigs import make_plate_bed, run_plate_test
@@ -75,6 +76,8 @@ def test_a_step_that_cannot_rest_ends_the_staircase(setup, tmp_path):
     assert math.isnan(s["sinkage_m"][1]) and all(math.isnan(x) for x in s["unloading_modulus_Pa_m"])
     rows = staircase_rows(s)
     assert [r["equilibrium"] for r in rows] == [False, False] and math.isnan(rows[1]["sinkage_m"])
+    back = staircase_rows(read_summary(tmp_path / "summary.json", "plate_staircase"))  # its NaN stored as null
+    pd.testing.assert_frame_equal(pd.DataFrame(back).sort_index(axis=1), pd.DataFrame(rows).sort_index(axis=1))
     assert rows[0]["wall_time_s"] == s["wall_time_s"]  # the last step run carries the run's end state
 
 

@@ -97,30 +97,34 @@ class Base:
 
 
 def add_bed(sim, snow, bed, material):
-    """Put ``bed`` into ``sim`` (spheres and bonds, no walls: the rig adds its own) on the base of
-    the snow (a :class:`~tiresnow.rigs.snowspec.SnowSpec`), as its ``material`` (also the anchors').
-    Refuses a bed made for another base. Returns ``(sphere indices of the bed's grains, Base)``."""
+    """Put ``bed`` into ``sim`` (spheres and bonds, no walls: the rig adds its own; the bed's mirror
+    planes, if it has any) on the base of the snow (a :class:`~tiresnow.rigs.snowspec.SnowSpec`), as
+    its ``material`` (also the anchors'). Refuses a bed made for another base. Returns ``(sphere
+    indices of the bed's grains, Base)``. The spheres come first (the bed's, then a frozen base's
+    anchors), then the mirror planes, so the anchors near a plane have images too, then the bonds."""
     _check_base(dict(snow.base), bed)
     kind = snow.base["kind"]
-    none = np.zeros(0, dtype=np.int64)
-    if kind == "frictional":
-        return bed.add_to(sim, material=material, walls=False), Base(kind, none, none)
-    on_floor = np.flatnonzero(floor_grains(bed.positions, bed.radii, snow.gap_tolerance))
-    if kind == "rough":
-        pairs = bed.bond_pairs
-        held = np.isin(pairs, on_floor)
-        kept = replace(bed, bond_pairs=pairs[~(held.any(axis=1) & ~held.all(axis=1))])  # no bond to a free grain
-        idx = kept.add_to(sim, material=material, walls=False)
-        sim.fixed[idx[on_floor]] = True
-        return idx, Base(kind, idx[on_floor].astype(np.int64), none)
-    if kind != "frozen":
+    if kind not in KINDS:
         raise ValueError(f"snow.base.kind = {kind!r}; allowed: {', '.join(KINDS)}")
-    idx = bed.add_to(sim, material=material, walls=False)
+    none = np.zeros(0, dtype=np.int64)
+    idx = bed.add_spheres(sim, material)
+    on_floor = np.flatnonzero(floor_grains(bed.positions, bed.radii, snow.gap_tolerance))
+    if kind == "frictional":
+        bed.add_bonds(sim, idx)
+        return idx, Base(kind, none, none)
+    if kind == "rough":
+        pairs = bed.bond_pairs  # a pair's second grain may be an image: held as its source is
+        held = np.isin(pairs, on_floor)
+        keep = ~(held.any(axis=1) & ~held.all(axis=1))  # no bond to a free grain
+        sim.fixed[idx[on_floor]] = True
+        bed.add_bonds(sim, idx, pairs[keep], bed.bond_codes[keep])
+        return idx, Base(kind, idx[on_floor].astype(np.int64), none)
     grains = idx[on_floor]
     r = sim.radii[grains]
     anchors = sim.positions[grains].copy()
     anchors[:, 2] -= (2.0 + ANCHOR_GAP) * r  # the anchor's top ANCHOR_GAP r below the grain's bottom
     a_idx = sim.add_spheres(anchors, r, material=material, fixed=True)
+    bed.add_bonds(sim, idx)
     b0 = len(sim.bonds_ij)
     try:
         sim.add_bonds(snow.base_bond, pairs=np.stack([grains, a_idx], axis=1))

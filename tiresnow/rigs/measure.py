@@ -12,14 +12,21 @@ from scipy.spatial import cKDTree
 
 def _column_tops(positions, radii, x_lo, x_hi, track_half_width, bin_width):
     """Highest grain top [m] in each square column ``bin_width`` wide of the window
-    x in (x_lo, x_hi), |y| < ``track_half_width`` (y = 0 on the tire's mid-plane); empty if none."""
+    x in (x_lo, x_hi), |y| < ``track_half_width`` (y = 0 on the tire's mid-plane); empty if none.
+    Only whole columns: as many as fit from x_lo along x, and across y as many as fit, placed
+    symmetrically about the mid-plane (a sliver of a column holds a grain or two, or only a base's
+    anchor, and its top is no surface)."""
+    nx, ny = int((x_hi - x_lo) // bin_width), int((2.0 * track_half_width) // bin_width)
+    if nx < 1 or ny < 1:
+        return np.zeros(0)
+    x_end, y_half = x_lo + nx * bin_width, 0.5 * ny * bin_width
     x, y = positions[:, 0], positions[:, 1]
-    sel = (x > x_lo) & (x < x_hi) & (np.abs(y) < track_half_width)
+    sel = (x > x_lo) & (x < x_end) & (np.abs(y) < y_half)
     if not sel.any():
         return np.zeros(0)
     top = positions[sel, 2] + radii[sel]
-    i = np.floor((x[sel] - x_lo) / bin_width).astype(np.int64)
-    j = np.floor((y[sel] + track_half_width) / bin_width).astype(np.int64)
+    i = np.minimum(np.floor((x[sel] - x_lo) / bin_width).astype(np.int64), nx - 1)
+    j = np.minimum(np.floor((y[sel] + y_half) / bin_width).astype(np.int64), ny - 1)
     key = i * (int(j.max()) + 1) + j
     highest = np.full(int(key.max()) + 1, -np.inf)
     np.maximum.at(highest, key, top)

@@ -5,10 +5,11 @@ just above the highest grain under its face (its first contact, the sinkage zero
 load ramped linearly from 0 to F over ``load_ramp_s``; its vertical DOF is free, all others are
 held, and a load-frame damper ``damping_N_s_m`` (force -c v) keeps the light disk from rattling
 on the grains (it vanishes at rest, so the equilibrium is unchanged). The simulated bed is the paper's footprint with the disk at its centre; with
-``plate_test.symmetry: quarter`` it is one quarter of it, the disk's axis on the corner where two
-frictionless mirror walls meet, so the quarter disk carries F/4 and every force is reported for
-the whole disk (x4). The mirror walls bias the sinkage (measured against the full bed:
-docs/domain.md), so the default is the full bed.
+``plate_test.symmetry: quarter`` it is one quarter of it, the disk's axis on the line where two
+mirror planes meet (x = 0, y = 0), so the quarter disk carries F/4 and every force is reported for
+the whole disk (x4). The two planes are mirror planes done with images (:mod:`tiresnow.dem.mirror`:
+contacts and bonds across them, the double image near the axis); whether the quarter matches the
+whole bed is measured (docs/domain.md).
 
 Measured every output interval: depth z of the disk's face below its first contact with the bed
 (:func:`~tiresnow.rigs.measure.plate_first_contact`: the highest grain top under the face; the
@@ -47,7 +48,7 @@ from .measure import overlap_summary, plate_density, plate_first_contact
 from .probe import attach_probe, finish_run
 from .unload import applied_load, unload_plate
 from .snow import PLATE_DIAMETERS, attach_sintering, plate_symmetric, simulation_options
-from .snowspec import SNOW, STEEL, SYMMETRY, snow_spec
+from .snowspec import SNOW, STEEL, snow_spec
 
 QUARTER = 4.0  # the simulated quarter disk carries 1/4 of the load
 
@@ -83,12 +84,16 @@ def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
     lx, ly = bed.size
     top = bed.height * 3 + 0.2
     sim = dem.Simulation(domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, top)), **simulation_options(cfg, snow))
-    add_bed(sim, snow, bed, SNOW)
+    if symmetric != (bed.mirror == ("x", "y")):
+        raise ValueError(f"plate_test.symmetry = {'quarter' if symmetric else 'none'} but the bed was packed "
+                         f"{'with' if bed.mirror else 'without'} mirror planes at x = 0 and y = 0: pack it again "
+                         f"for this symmetry")
+    add_bed(sim, snow, bed, SNOW)  # with the bed's mirror planes (images) through the plate's axis
     share = QUARTER if symmetric else 1.0
-    side = SYMMETRY if symmetric else STEEL
     sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
-    sim.add_plane((0, 0, 0), (1, 0, 0), side)
-    sim.add_plane((0, 0, 0), (0, 1, 0), side)
+    if not symmetric:
+        sim.add_plane((0, 0, 0), (1, 0, 0), STEEL)
+        sim.add_plane((0, 0, 0), (0, 1, 0), STEEL)
     sim.add_plane((lx, 0, 0), (-1, 0, 0), STEEL)
     sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
     thick = p["plate_thickness_m"]
@@ -131,9 +136,11 @@ def end_state(sim, cfg, plate, centre, radius_m, half_t, footprint, rho_before, 
     """The summary's keys of the plate's loaded state: the overlaps of the contacts under it, the
     column's densification and the base's state."""
     c = sim.body(plate).position
-    under = np.hypot(sim.positions[:, 0] - c[0], sim.positions[:, 1] - c[1]) < radius_m
-    out = dict(overlap_summary(sim.positions, sim.radii, under))
-    rho = plate_density(sim.positions, sim.masses, centre, radius_m, c[2] - half_t, area=footprint)
+    n = sim.n_real  # the grains, not the mirror images
+    x = sim.positions[:n]
+    under = np.hypot(x[:, 0] - c[0], x[:, 1] - c[1]) < radius_m
+    out = dict(overlap_summary(x, sim.radii[:n], under))
+    rho = plate_density(x, sim.masses[:n], centre, radius_m, c[2] - half_t, area=footprint)
     out.update({"density_before_kg_m3": rho_before, "density_under_plate_kg_m3": rho,
                 "column_mass_retained": float(rho * footprint * (c[2] - half_t) / mass_before)})
     base = Base.of(sim, snow_spec(cfg))
@@ -161,7 +168,8 @@ def _plate_run(cfg, bed, radius_m, load_N, out_dir, progress, symmetric):
     surface = plate_zero(bed, centre, radius_m)
     half_t = 0.5 * p["plate_thickness_m"]
     footprint = math.pi * radius_m**2 / share  # the part of the disk inside the simulated bed
-    rho_before = plate_density(sim.positions, sim.masses, centre, radius_m, surface, area=footprint)
+    rho_before = plate_density(sim.positions[: sim.n_real], sim.masses[: sim.n_real], centre, radius_m, surface,
+                               area=footprint)
     mass_before = rho_before * footprint * surface
 
     def depth(s):
@@ -187,7 +195,7 @@ def _plate_run(cfg, bed, radius_m, load_N, out_dir, progress, symmetric):
         "pressure_Pa": float(load_N / (math.pi * radius_m**2)), "equilibrium": bool(equilibrium),
         "contact_force_N": float(np.mean(cols["contact_force_N"][window])),
         "bed_depth_m": float(bed.height), "deep_bed": bool(bed.height > 1.5 * p["bed_depth_m"]),
-        "n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
+        "n_particles": int(sim.n_real), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
         "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
         "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
         "seed": int(bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),

@@ -39,15 +39,16 @@ class RigProbe(TimeSeriesProbe):
 
     def __call__(self, sim):
         super().__call__(sim)
+        n = sim.n_real  # the grains; mirror images (tiresnow.dem.mirror) are neither recorded nor drawn
         if self.reference_positions is None:
             self.sim = sim
-            self.reference_positions = sim.positions.copy()
+            self.reference_positions = sim.positions[:n].copy()
         rec = self.recorder
         if rec is None:
             return
         rec.log_scalars(sim.time, dict(zip(self.quantities, self.rows[-1][1:])))
         if rec.should_log_frame(sim.time):
-            rec.log_particles(sim.time, sim.positions, sim.radii, sim.velocities)
+            rec.log_particles(sim.time, sim.positions[:n], sim.radii[:n], sim.velocities[:n])
             if self.body is not None:
                 view = sim.body(self.body)
                 rec.log_body_pose(self.body_name, sim.time, view.position, view.rotation)
@@ -98,7 +99,8 @@ def write_run_snapshot(path, probe, title=""):
         b, view = sim.bodies[probe.body], sim.body(probe.body)
         body = {"radius": b.radius, "half_width": b.half_width, "edge_radius": b.edge_radius,
                 "position": np.array(view.position), "rotation": np.array(view.rotation)}
-    write_snapshot(path, sim.positions, sim.radii, probe.reference_positions, velocities=sim.velocities,
+    n = sim.n_real
+    write_snapshot(path, sim.positions[:n], sim.radii[:n], probe.reference_positions, velocities=sim.velocities[:n],
                    body=body, color_by=probe.color_by,
                    title=title or ", ".join(filter(None, (probe.label, f"t = {sim.time:.3f} s"))))
 

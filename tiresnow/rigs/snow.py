@@ -104,17 +104,19 @@ def check_fidelity(cfg, which=("plate", "tire")):
                 f"(particle_radius_m <= {length / (2 * floor):.4g} m)")
 
 
-def _pack(cfg, size, depth, seed, progress=None) -> Bed:
+def _pack(cfg, size, depth, seed, progress=None, mirror=()) -> Bed:
     """A bed packed on the frictional floor, recorded for the base of ``snow.base`` (which the rigs
-    apply when they build their simulation, :mod:`~tiresnow.rigs.base`)."""
-    return with_base(_pack_grains(cfg, size, depth, seed, progress), cfg)
+    apply when they build their simulation, :mod:`~tiresnow.rigs.base`); ``mirror``: the sides at
+    x = 0 / y = 0 that are mirror planes (:func:`~tiresnow.dem.packing.pack_bed`)."""
+    return with_base(_pack_grains(cfg, size, depth, seed, progress, mirror), cfg)
 
 
-def _pack_grains(cfg, size, depth, seed, progress=None) -> Bed:
+def _pack_grains(cfg, size, depth, seed, progress=None, mirror=()) -> Bed:
     snow = snow_spec(cfg)
     return pack_bed(size, depth, snow.particle_radius_m, snow.grain, radius_spread=snow.radius_spread,
                     seed=seed, bond_model=snow.bed_bond, rolling_model=snow.rolling_model,
-                    removed_fraction=snow.removed_fraction, n_chunks=cfg["dem"]["threads"], progress=progress)
+                    removed_fraction=snow.removed_fraction, n_chunks=cfg["dem"]["threads"], progress=progress,
+                    mirror=mirror)
 
 
 def plate_symmetric(cfg, symmetric=None):
@@ -129,7 +131,7 @@ def tire_symmetric(cfg, symmetric=None):
 
 def plate_bed_size(cfg, symmetric=None):
     """Footprint of the simulated plate bed: the paper's, or one quarter of it with two mirror
-    walls through the plate's axis (``plate_test.symmetry: quarter``; docs/domain.md)."""
+    planes through the plate's axis (``plate_test.symmetry: quarter``; docs/domain.md)."""
     symmetric = plate_symmetric(cfg, symmetric)
     p = cfg["plate_test"]
     f = 0.5 if symmetric else 1.0
@@ -138,7 +140,7 @@ def plate_bed_size(cfg, symmetric=None):
 
 def tire_bed_size(cfg, symmetric=None):
     """Footprint of the simulated tire bed: the configured one, or half its width with a mirror
-    wall in the tire's mid-plane (``tire_test.symmetry: half``; docs/domain.md)."""
+    plane in the tire's mid-plane (``tire_test.symmetry: half``; docs/domain.md)."""
     symmetric = tire_symmetric(cfg, symmetric)
     t = cfg["tire_test"]
     return t["bed_length_m"], (0.5 if symmetric else 1.0) * t["bed_width_m"]
@@ -151,7 +153,8 @@ def make_plate_bed(cfg, deep=False, progress=None, symmetric=None, depth_m=None,
     check_fidelity(cfg, ("plate",))
     p = cfg["plate_test"]
     depth = p["bed_depth_m"] * (2 if deep else 1) if depth_m is None else float(depth_m)
-    return _pack(cfg, plate_bed_size(cfg, symmetric), depth, p["seed"] + int(repeat), progress)
+    mirror = ("x", "y") if plate_symmetric(cfg, symmetric) else ()
+    return _pack(cfg, plate_bed_size(cfg, symmetric), depth, p["seed"] + int(repeat), progress, mirror)
 
 
 def make_tire_bed(cfg, repeat, progress=None, symmetric=None, depth_m=None) -> Bed:
@@ -162,4 +165,5 @@ def make_tire_bed(cfg, repeat, progress=None, symmetric=None, depth_m=None) -> B
     if not 0 <= repeat < t["repeats"]:
         raise ValueError(f"repeat must be in [0, {t['repeats'] - 1}], got {repeat}")
     depth = t["bed_depth_m"] if depth_m is None else float(depth_m)
-    return _pack(cfg, tire_bed_size(cfg, symmetric), depth, t["seed"] + repeat, progress)
+    mirror = ("y",) if tire_symmetric(cfg, symmetric) else ()
+    return _pack(cfg, tire_bed_size(cfg, symmetric), depth, t["seed"] + repeat, progress, mirror)

@@ -63,7 +63,8 @@ def _staircase(cfg, bed, radius_m, loads, out_dir, progress, symmetric):
     surface = plate_zero(bed, centre, radius_m)
     half_t = 0.5 * p["plate_thickness_m"]
     footprint = math.pi * radius_m**2 / share
-    rho_before = plate_density(sim.positions, sim.masses, centre, radius_m, surface, area=footprint)
+    rho_before = plate_density(sim.positions[: sim.n_real], sim.masses[: sim.n_real], centre, radius_m, surface,
+                               area=footprint)
     mass_before = rho_before * footprint * surface
     quantities = {"depth_m": lambda s: surface - (s.body(plate).position[2] - half_t),
                   "contact_force_N": lambda s: share * s.body(plate).contact_force[2],
@@ -102,7 +103,7 @@ def _staircase(cfg, bed, radius_m, loads, out_dir, progress, symmetric):
     summary = {"radius_m": radius_m, "loads_N": list(loads), "pressure_Pa": [f / (math.pi * radius_m**2) for f in loads],
                **{key: steps[key] for key in STEP_KEYS}, "steps_at_rest": int(at_rest), "equilibrium": bool(equilibrium),
                "bed_depth_m": float(bed.height), "deep_bed": bool(bed.height > 1.5 * p["bed_depth_m"]),
-               "n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
+               "n_particles": int(sim.n_real), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
                "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
                "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
                "seed": int(bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),
@@ -162,8 +163,11 @@ def staircase_rows(summary) -> list[dict]:
     the plate table, the Bekker and k_u fits read): the step's own lists (``equilibrium``: the step
     came to rest; ``unload_equilibrium``: its unload did), the bed's and run's scalars on every row,
     and the end state (overlaps, densification, sleep) and the run's times on the row of the last
-    step run, NaN on the others; ``staircase_step`` and ``staircase_steps`` say where a row stands."""
-    s = dict(summary)
+    step run, NaN on the others; ``staircase_step`` and ``staircase_steps`` say where a row stands.
+    A summary read back from its file (NaN stored as null) gives the same rows."""
+    nan = float("nan")
+    s = {k: ([nan if x is None else x for x in v] if isinstance(v, list) else (nan if v is None else v))
+         for k, v in summary.items()}  # read back from JSON, NaN is null
     loads = s["loads_N"]
     last = max(k for k in range(len(loads)) if math.isfinite(s["sinkage_m"][k]))
     lists = {k for k, v in s.items() if isinstance(v, list)}

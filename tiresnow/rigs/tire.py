@@ -10,10 +10,12 @@ over a fifth of the drop, vertical DOF free, no motion otherwise. Phase 2: groun
 +x and angular speed w = (1 + s) v / R are ramped on over 20 ms and held, the vertical DOF stays
 free (a vertical damper ``damping_N_s_m``, force -c v_z, keeps the tire from rattling); the run
 ends after ``travel_m``. The simulated bed is the configured one, the tire on its centre line;
-with ``tire_test.symmetry: half`` it is half the width behind a frictionless mirror wall in the
-tire's mid-plane (y = 0), so the half tire carries Fz/2 and every force is reported for the whole
-tire (x2); the mirror biases the sinkage (measured against the full width: docs/domain.md), so
-the default is the full width.
+with ``tire_test.symmetry: half`` it is the half on the positive side of a mirror plane in the
+tire's mid-plane (y = 0) done with images (:mod:`tiresnow.dem.mirror`: the grains near the plane
+meet the mirror images of their neighbours, with contacts and bonds across it, so the packing and
+the bond network go on across the plane), so the half tire carries Fz/2 and every force is
+reported for the whole tire (x2). Whether the half matches the whole is measured
+(docs/domain.md).
 
 Forces on the tire: Fx = total contact force along +x; motion resistance Rx = -(x-part of the
 normal contact forces); traction = x-part of the tangential contact forces; Fx = traction - Rx;
@@ -99,7 +101,8 @@ def start_x(cfg):
 
 def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=None):
     """The tire-test :class:`~tiresnow.dem.Simulation`, the tire's body index and the share of
-    the tire simulated (2: half behind the mirror wall; 1: ``symmetric=False``, full width).
+    the tire simulated (2: the half on the positive side of the mirror plane y = 0; 1:
+    ``symmetric=False``, full width).
 
     ``rigid_bed``: hold every grain fixed (a rigid, rough floor; used to check the rig).
     """
@@ -110,13 +113,17 @@ def build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=False, symmetric=Non
     lx, ly = bed.size
     sim = dem.Simulation(domain=((-0.05, -0.05, -0.05), (lx + 0.05, ly + 0.05, bed.height + 5.0)),  # room for ejecta
                          **simulation_options(cfg, snow))
-    idx, _ = add_bed(sim, snow, bed, SNOW)
+    if symmetric != ("y" in bed.mirror):
+        raise ValueError(f"tire_test.symmetry = {'half' if symmetric else 'none'} but the bed was packed "
+                         f"{'with' if bed.mirror else 'without'} a mirror plane at y = 0: pack it again for this symmetry")
+    idx, _ = add_bed(sim, snow, bed, SNOW)  # with the bed's mirror plane (images) in the tire's mid-plane
     if rigid_bed:
         sim.fixed[idx] = True
     share = HALF if symmetric else 1.0
     y0 = 0.0 if symmetric else 0.5 * ly
     sim.add_plane((0, 0, 0), (0, 0, 1), STEEL)
-    sim.add_plane((0, 0, 0), (0, 1, 0), SYMMETRY if symmetric else STEEL)
+    if not symmetric:
+        sim.add_plane((0, 0, 0), (0, 1, 0), STEEL)
     sim.add_plane((0, ly, 0), (0, -1, 0), STEEL)
     sim.add_plane((0, 0, 0), (1, 0, 0), STEEL)
     sim.add_plane((lx, 0, 0), (-1, 0, 0), STEEL)
@@ -186,14 +193,15 @@ def _quantities(cfg, bed, sim, tire, share):
     surface = bed.surface_height
     grain = cfg["snow"]["particle_radius_m"]
     track = 0.5 * b - t["shoulder_radius_m"]  # the flat tread's half-width: the rut's floor, not its edges
-    weight = float(np.sum(sim.masses[~sim.fixed])) * 9.81  # the bed's own weight on its walls and fixed base
+    n = sim.n_real  # the grains (not the mirror images)
+    weight = float(np.sum(sim.masses[:n][~sim.fixed[:n]])) * 9.81  # the bed's own weight on its walls and fixed base
 
     def low(s):
         return s.body(tire).position[2] - r
 
     def h1(s):
-        p = s.positions - (0.0, y0, 0.0)  # y measured from the tire's mid-plane
-        rut = rut_height(p, s.radii, s.body(tire).position[0], r, track, 4 * grain)
+        p, radii, _ = whole_bed(s, y0)  # y measured from the tire's mid-plane
+        rut = rut_height(p, radii, s.body(tire).position[0], r, track, 4 * grain)
         h0 = surface - low(s)
         if not (math.isfinite(rut) and h0 > 0):
             return float("nan")
@@ -313,7 +321,7 @@ def _drop(cfg, bed, load_N, repeat, path, progress, rigid_bed, symmetric):
     sim.run_steps(n)
     extra = {"probe_rows": np.asarray(probe.rows, float).reshape(-1, 1 + len(quantities))}
     if probe.recorder is not None:
-        extra.update(probe.recorder.arrays(sim.n_particles))
+        extra.update(probe.recorder.arrays(sim.n_real))
     tmp = path.with_name(f".{path.stem}.part.npz")
     try:
         checkpoint.save(tmp, sim, drop_meta(cfg, bed, load_N, repeat, rigid_bed, symmetric), extra)
@@ -340,7 +348,7 @@ def _resume(sim, probe, drop, meta):
         rec.log_scalars(float(r[0]), dict(zip(probe.quantities, map(float, r[1:]))))
     for k, t in enumerate(x["frame_t"]):
         vel = x["frame_vel"][k] if rec.color_by == "speed" else None
-        rec.log_particles(float(t), x["frame_pos"][k], sim.radii, vel)
+        rec.log_particles(float(t), x["frame_pos"][k], sim.radii[: sim.n_real], vel)
         rec.log_body_pose(probe.body_name, float(t), x["pose_pos"][k], x["pose_rot"][k])
 
 
@@ -364,11 +372,12 @@ def _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symm
     t = cfg["tire_test"]
     wall0 = time.perf_counter()
     sim, tire, share = build_tire_simulation(cfg, bed, load_N, slip, rigid_bed=rigid_bed, symmetric=symmetric)
-    packed = sim.positions.copy()  # the bed before the tire came, for the track's densification
+    n = sim.n_real  # the grains; mirror images (from n on) are read as their sources
+    y0 = sim.body(tire).position[1]  # the tire's mid-plane (its y is prescribed: fixed)
+    packed = whole_bed(sim, y0)[0]  # the bed before the tire came, for the track's densification
     r, b = tire_geometry(cfg)
     surface = bed.surface_height
     grain = cfg["snow"]["particle_radius_m"]
-    y0 = sim.body(tire).position[1]  # the tire's mid-plane (its y is prescribed: fixed)
     track = 0.5 * b - t["shoulder_radius_m"]  # the flat tread's half-width: the rut's floor, not its edges
     duration = _duration(cfg)
     quantities, low = _quantities(cfg, bed, sim, tire, share)
@@ -377,7 +386,7 @@ def _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symm
     if drop is not None:
         _resume(sim, probe, drop, drop_meta(cfg, bed, load_N, repeat, rigid_bed, symmetric))
     sim.run_steps(max(drop_steps(cfg, sim.dt, every) - sim.step_count, 0))  # the drop (a chunk boundary)
-    drive_pos, drive_x = sim.positions.copy(), float(sim.body(tire).position[0])
+    drive_pos, drive_x = sim.positions[:n].copy(), float(sim.body(tire).position[0])
     sim.run_steps(int(round(duration / sim.dt)) - sim.step_count)  # = sim.run(duration) from t = 0
 
     cols = probe.columns()
@@ -425,17 +434,16 @@ def _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symm
     front = math.sqrt(max(2.0 * r * h0 - h0 * h0, 0.0)) if math.isfinite(h0) else r
     bin_w = 4 * grain
     x_lo, x_hi = station_window(x_w, float(sim.body(tire).position[0]), front)
-    p = sim.positions - (0.0, y0, 0.0)
-    rut, n_cols = rut_at_stations(p, sim.radii, x_lo, x_hi, track, bin_w)
+    p, radii, masses = whole_bed(sim, y0)
+    rut, n_cols = rut_at_stations(p, radii, x_lo, x_hi, track, bin_w)
     h1_st = rut - (surface - h0) if math.isfinite(rut) and h0 > 0 else float("nan")
     summary.update({"h1_m": float(h1_st), "rebound_ratio": float(h1_st / h0) if h0 > 0 else float("nan"),
                     "rut_stations_m": [float(x_lo), float(x_hi)], "rut_columns": int(n_cols)})
-    halves = 1 if symmetric else 2  # a half-width bed holds one half of the track
-    rho0, top0 = track_density(packed - (0.0, y0, 0.0), sim.radii, sim.masses, x_lo, x_hi, track, bin_w, halves=halves)
-    rho1, top1 = track_density(p, sim.radii, sim.masses, x_lo, x_hi, track, bin_w, halves=halves)
+    rho0, top0 = track_density(packed, radii, masses, x_lo, x_hi, track, bin_w)
+    rho1, top1 = track_density(p, radii, masses, x_lo, x_hi, track, bin_w)
     summary.update({"track_density_before_kg_m3": rho0, "track_density_after_kg_m3": rho1,
                     "track_column_mass_retained": float(rho1 * top1 / (rho0 * top0))})
-    summary.update({"n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
+    summary.update({"n_particles": int(n), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
                     "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
                     "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
                     "asleep_fraction": float(sim.asleep_fraction()),
@@ -445,15 +453,28 @@ def _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symm
     c = sim.body(tire).position
     h0 = min(max(surface - low(sim), 0.0), r)
     half_contact = math.sqrt(2.0 * r * h0 - h0 * h0)  # R sin(theta_f)
-    under = (np.abs(sim.positions[:, 0] - c[0]) < half_contact) & (np.abs(sim.positions[:, 1] - c[1]) < 0.5 * b)
-    summary.update(overlap_summary(sim.positions, sim.radii, under))
+    x = sim.positions[:n]
+    under = (np.abs(x[:, 0] - c[0]) < half_contact) & (np.abs(x[:, 1] - c[1]) < 0.5 * b)
+    summary.update(overlap_summary(x, sim.radii[:n], under))
     base = Base.of(sim, snow_spec(cfg))
     summary.update({"base": base.kind, "base_fixed_spheres": int(len(base.fixed)), "base_bonds": int(len(base.bonds)),
                     "base_bonds_broken": base.broken(sim)})
-    summary.update(bed_motion(drive_pos, sim.positions, sim.velocities, ~sim.fixed, base.bottom_cut(grain),
+    summary.update(bed_motion(drive_pos, x, sim.velocities[:n], ~sim.fixed[:n], base.bottom_cut(grain),
                               drive_x, float(c[0]), half_contact, float(c[0])))
     finish_run(out_dir, probe, cols, summary, cfg=cfg, kind="tire_run")
     return summary
+
+
+def whole_bed(sim, y0):
+    """(positions with y from the tire's mid-plane ``y0``, radii, masses) of the whole bed's grains:
+    with the mirror plane in the mid-plane (``tire_test.symmetry: half``), the simulated half and its
+    reflection, so that a column read across the mid-plane (the rut, the track's density) sees what
+    it sees on the whole width."""
+    n = sim.n_real
+    p, radii, masses = sim.positions[:n] - (0.0, y0, 0.0), sim.radii[:n], sim.masses[:n]
+    if not sim.mirror_codes:
+        return p, radii, masses
+    return np.concatenate([p, p * (1.0, -1.0, 1.0)]), np.tile(radii, 2), np.tile(masses, 2)
 
 
 def _wall_z(sim):
