@@ -82,7 +82,8 @@ PROVENANCE = _f("provenance", "object", "", "what made the file: kind, format ve
                 "sections it depends on and of its `timeseries.csv` (and the recording's size)")
 
 _RUN = (
-    _f("n_particles", "int", "", "grains in the run (the bed's, the base's fixed spheres included)", True),
+    _f("n_particles", "int", "", "grains in the run (the bed's, the base's fixed spheres included; not the "
+       "mirror images of a half or quarter domain)", True),
     _f("dt_s", "number", "s", "the time step"),
     _f("sim_time_s", "number", "s", "simulated time at the end of the run", True),
     _f("wall_time_s", "number", "s", "wall-clock time of the run in this process"),

@@ -165,7 +165,7 @@ def test_a_sphere_entering_the_band_gets_its_image_and_one_that_outran_it_is_ref
     fast = dem.Simulation([GRAIN], dt=2e-6, gravity=(0, 0, 0), domain=((-1, -1, -1), (1, 1, 1)))
     fast.add_spheres([[0.05, 0.05, 0.05]], R, velocities=[[0, -40.0, 0]])
     fast.add_mirror_planes("y", band=0.03)
-    with pytest.raises(HealthError, match=r"sphere 0 came within a pair's reach .* of the plane y = 0 .* without its image"):
+    with pytest.raises(HealthError, match=r"sphere 0 came within a pair's reach .* of the plane y = 0 without its image"):
         fast.run_steps(600)  # 48 mm in one chunk
 
 

@@ -40,7 +40,6 @@ import numpy as np
 from ._numba import njit, prange
 
 AXES = {"x": 1, "y": 2}   # plane -> its reflection code bit
-CODES = (1, 2, 3)
 
 
 def signs(code):

@@ -42,7 +42,7 @@ from .bonds import N_PAR, BondModel, find_bond_pairs, make_bonds, map_bonds
 from .contact import ROLLING_MODELS
 from .forces import allocate_buffers, compute_forces, reduce_buffers
 from .materials import Material, contact_table
-from .mirror import AXES, CODES, signs, update_images
+from .mirror import AXES, signs, update_images
 from .neighbors import build_pair_list, build_wall_list, empty_lists, pad_start
 from .sintering import PressureSintering
 from .sleep import SleepCriterion
@@ -296,14 +296,14 @@ class Simulation:
             if check:
                 crossed = np.flatnonzero(d < 0.0) if code != 3 else np.zeros(0, np.int64)
                 outran = np.flatnonzero((d < reach) & ~have)
-                for bad, what in ((crossed, "crossed"), (outran, "came within a pair's reach (2 r_max + skin) of")):
+                plane = f"the plane{'s' if code == 3 else ''} {['x', 'y', 'x, y'][code - 1]} = 0"
+                for bad, what in ((crossed, f"crossed {plane}"),
+                                  (outran, f"came within a pair's reach (2 r_max + skin) of {plane} without its image "
+                                           f"(band {self.mirror_band:.4g} m: raise it or shorten the chunks)")):
                     if len(bad):
                         i = int(bad[0])
-                        raise HealthError(f"mirror plane: sphere {i} {what} the plane{'s' if code == 3 else ''} "
-                                          f"{['x', 'y', 'x, y'][code - 1]} = 0 at "
-                                          f"t={self.time:.6g} s (x={self.positions[i].tolist()}) without its image; "
-                                          f"band {self.mirror_band:.4g} m" + (": raise the band or shorten the chunks"
-                                                                              if what != "crossed" else ""))
+                        raise HealthError(f"mirror plane: sphere {i} {what} at t={self.time:.6g} s "
+                                          f"(x={self.positions[i].tolist()})")
             add = np.flatnonzero((d < self.mirror_band) & ~have)
             new_src.append(add)
             new_code.append(np.full(len(add), code, dtype=np.int64))

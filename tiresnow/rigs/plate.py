@@ -76,8 +76,8 @@ def _validate(cfg, bed, radius_m, load_N, symmetric=True):
 def build_plate_simulation(cfg, bed, radius_m, load_N, symmetric=None):
     """The plate-test :class:`~tiresnow.dem.Simulation` and the plate's body index.
 
-    ``symmetric``: the bed is a quarter with mirror walls (default); False: a full bed with the
-    plate at its centre (used to check the symmetry, ``config/scans/domain_plate.yaml``)."""
+    ``symmetric``: the bed is a quarter with mirror planes (default: ``plate_test.symmetry``); False: a full bed with the
+    plate at its centre (used to check the symmetry, ``config/scans/mirror_plate.yaml``)."""
     p = cfg["plate_test"]
     symmetric = plate_symmetric(cfg, symmetric)
     snow = snow_spec(cfg)

@@ -63,7 +63,7 @@ from .measure import (bed_motion, detect_steady, overlap_summary, rut_at_station
 from .base import Base, add_bed
 from .probe import attach_probe, finish_run, probe_interval_steps
 from .snow import attach_sintering, simulation_options, tire_geometry, tire_symmetric
-from .snowspec import RUBBER, SNOW, STEEL, SYMMETRY, snow_spec
+from .snowspec import RUBBER, SNOW, STEEL, snow_spec
 
 HALF = 2.0  # the simulated half tire carries Fz / 2
 FORCE_SUBSAMPLES = 10  # the force columns: mean of this many evenly spaced steps per probe interval
