@@ -17,7 +17,8 @@ load), then the step's load ramped back on over ``load_ramp_s`` and held to rest
 ``reload_sinkage_m``; less the step's ``sinkage_m`` it is the set the cycle left), then the next
 step. So one staircase gives one k_u per load, as the dead-load runs do. The top step is unloaded
 once its end state is measured, and not reloaded. An unload or reload that does not come to rest
-ends the staircase as a step would (``equilibrium`` false, the steps above not run).
+ends the staircase as a step would (``equilibrium`` false, the steps above not run; the end state is
+then the one the cycle stopped in).
 
 Whether a snow's staircase gives its fresh-bed dead-load sinkage at each load is a measurement (a
 crushing snow need not be path-independent): ``config/scans/staircase_*.yaml``, docs/domain.md.

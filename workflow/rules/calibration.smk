@@ -26,7 +26,7 @@ rule plate_staircase:
     conda:
         ENV
     script:
-        "../scripts/run_plate_staircase.py"
+        "../scripts/run_plate.py"
 
 
 rule plate_run:
