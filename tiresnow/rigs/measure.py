@@ -206,8 +206,8 @@ def track_density(positions, radii, masses, x_lo, x_hi, track_half_width, bin_wi
     snow surface read as the rut is (:func:`rut_at_stations`: the median of the column tops), and
     that surface height [m]. Read on the bed before the tire came and after it passed, the same
     stations give the densification of the pass. ``halves``: how many of the track's two halves
-    lie in the simulated bed (1 behind a mirror wall in the mid-plane). (NaN, NaN) where no rut
-    can be read."""
+    lie in ``positions`` (the tire rig gives it the whole width, a half domain's reflection
+    included: :func:`~tiresnow.rigs.tire.whole_bed`). (NaN, NaN) where no rut can be read."""
     top, _ = rut_at_stations(positions, radii, x_lo, x_hi, track_half_width, bin_width)
     if not np.isfinite(top):
         return float("nan"), float("nan")
