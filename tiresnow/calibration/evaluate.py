@@ -87,7 +87,7 @@ def evaluate_plates(rig_cfg, target: PlateTarget, bed, out_dir, log=print) -> di
     runs, wall = {}, 0.0
     if rig_cfg["plate_test"]["protocol"] == "staircase":
         for r in dict.fromkeys(r for r, _ in points):
-            loads = [f for q, f in points if q == r]
+            loads = sorted({f for q, f in points if q == r})  # a point measured twice is one step
             s = run_plate_staircase(rig_cfg, bed, r, loads, out_dir / f"radius{r:g}m_staircase", progress=False)
             wall += s["wall_time_s"]
             for row in staircase_rows(s):

@@ -116,8 +116,8 @@ def add_bed(sim, snow, bed, material):
         pairs = bed.bond_pairs  # a pair's second grain may be an image: held as its source is
         held = np.isin(pairs, on_floor)
         keep = ~(held.any(axis=1) & ~held.all(axis=1))  # no bond to a free grain
+        bed.add_bonds(sim, idx, pairs[keep], bed.bond_codes[keep])  # glued free, as packed; then held
         sim.fixed[idx[on_floor]] = True
-        bed.add_bonds(sim, idx, pairs[keep], bed.bond_codes[keep])
         return idx, Base(kind, idx[on_floor].astype(np.int64), none)
     grains = idx[on_floor]
     r = sim.radii[grains]
