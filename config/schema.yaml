@@ -97,6 +97,11 @@ properties:
         minimum: 0.0
         maximum: 1.0e+10
         default: 0.0
+      insertion:
+        description: "How the grains enter the box before they settle under gravity: lattice (a jittered close-packed lattice: a denser bed, loosened more beside its walls and mirror planes) or random (a Poisson-disk gas of solid fraction ~0.30); measured in docs/domain.md."
+        type: string
+        enum: [lattice, random]
+        default: lattice
       removed_fraction:
         description: "Fraction of the settled grains removed before the bonds are glued (a porous sintered skeleton) [-]; 0: the settled packing."
         type: number

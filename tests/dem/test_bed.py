@@ -88,3 +88,41 @@ def test_a_porous_skeleton_keeps_a_fraction_of_the_grains_all_bonded_and_at_rest
     assert bonded.all()  # no loose grain inside the skeleton
     with pytest.raises(ValueError, match="removed_fraction"):
         pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, removed_fraction=0.3)  # no bonds
+
+
+def test_random_gas_is_overlap_free_and_clear_of_walls_floor_and_mirror_plane():
+    """The Poisson-disk gas: centres 2.02 r_max apart at least (any radii up to r_max fit), 1.01 r_max
+    inside the box's sides and floor (so a grain on a mirror plane's side clears its own image),
+    as many as asked, the lowest of the fill, and dense enough (> 0.27 of the box its centres
+    fill) to keep the column short."""
+    from scipy.spatial import cKDTree
+
+    from tiresnow.dem.packing import _poisson_gas
+
+    r, rmax, lx, ly, n = 0.004, 0.0044, 0.1, 0.06, 900
+    pos = _poisson_gas(lx, ly, n, r, rmax, np.random.default_rng(3))
+    assert pos.shape == (n, 3)
+    d, _ = cKDTree(pos).query(pos, k=2)
+    assert d[:, 1].min() >= 2.02 * rmax * (1 - 1e-12)
+    gap = 1.01 * rmax * (1 - 1e-12)
+    assert pos[:, :2].min() >= gap and pos[:, 2].min() >= gap
+    assert (pos[:, 0] <= lx - gap).all() and (pos[:, 1] <= ly - gap).all()
+    assert np.all(np.diff(pos[:, 2]) >= 0)
+    solid = n * 4 / 3 * np.pi * r**3
+    inner = (lx - 2 * gap) * (ly - 2 * gap) * (pos[:, 2].max() - gap)  # the box the centres may fill
+    assert solid / inner > 0.27
+    again = _poisson_gas(lx, ly, n, r, rmax, np.random.default_rng(3))
+    assert np.array_equal(again, pos)
+
+
+def test_random_insertion_settles_reproducibly_and_its_mirror_plane_keeps_grains_on_their_side():
+    flat = pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, seed=7, n_chunks=2, insertion="random")
+    assert (flat.positions[:, 2] + flat.radii).max() <= flat.height + 1e-12
+    assert 0.40 < flat.packing_fraction() < 0.64
+    again = pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, seed=7, n_chunks=2, insertion="random")
+    assert np.array_equal(again.positions, flat.positions)
+    half = pack_bed((0.08, 0.04), 0.04, 0.004, SNOW, seed=7, n_chunks=2, insertion="random", mirror=("y",))
+    # a grain reaching across the plane would overlap its own image: the images push it back
+    assert (half.positions[:, 1] / half.radii).min() > 0.9
+    with pytest.raises(ValueError, match="insertion must be 'lattice' or 'random'"):
+        pack_bed((0.08, 0.08), 0.04, 0.004, SNOW, insertion="hex")

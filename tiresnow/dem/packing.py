@@ -2,9 +2,13 @@
 
 :func:`pack_bed` makes a bed of spheres in a box with a floor at z = 0:
 
-1. insert spheres without overlap on a jittered hexagonal close-packed lattice (cells of radius
-   1.08 r_max; radii uniform in r (1 +- spread)): the lowest ones holding ``fill_ratio`` times
-   the solid volume of a bed of packing fraction 0.6 and the target height;
+1. insert spheres without overlap, the lowest ones holding ``fill_ratio`` times the solid volume
+   of a bed of packing fraction 0.6 and the target height (radii uniform in r (1 +- spread)):
+   ``insertion="lattice"`` on a jittered hexagonal close-packed lattice (cells of radius
+   1.08 r_max), ``"random"`` as a Poisson-disk gas (centres 2.02 r_max apart or more, solid
+   fraction ~0.30). The grains fall straight and keep much of where they started: the lattice
+   packs denser, and its walls and mirror planes loosen the bed beside them more
+   (docs/domain.md);
 2. settle under gravity (contacts with the material's own cohesion, so cohesive snow forms a
    looser skeleton than the ~0.6 of cohesionless spheres) until the mean speed falls below
    ``settle_speed``;
@@ -191,6 +195,28 @@ def _hcp_lattice(lx, ly, lz, a):
     return np.stack([x[keep], y[keep], z[keep]], axis=1)
 
 
+GAS_FRACTION = 0.30  # random insertion: a Poisson-disk gas (2.02 r_max apart) holds ~0.30 of its box
+
+
+def _poisson_gas(lx, ly, n, radius, rmax, rng):
+    """At least ``n`` random sphere centres at least 2.02 r_max apart, 1.01 r_max or more inside the
+    box sides and floor (a mirror plane included: a centre that far from it clears its own image),
+    filled with :class:`scipy.stats.qmc.PoissonDisk` (Bridson's maximal sampling) layer by layer;
+    the lowest ``n``."""
+    from scipy.stats import qmc
+
+    gap = 1.01 * rmax
+    solid = n * 4.0 / 3.0 * math.pi * radius**3
+    lz = 1.1 * solid / (GAS_FRACTION * (lx - 2 * gap) * (ly - 2 * gap)) + 4 * gap
+    while True:
+        engine = qmc.PoissonDisk(3, radius=2 * gap, hypersphere="surface", rng=rng,
+                                 l_bounds=[gap, gap, gap], u_bounds=[lx - gap, ly - gap, lz])
+        pos = engine.fill_space()
+        if len(pos) >= n:
+            return pos[np.argsort(pos[:, 2], kind="stable")[:n]]
+        lz *= 1.2 * n / max(len(pos), 1)
+
+
 def _cell_order(pos, cell):
     keys = np.floor(pos / cell).astype(np.int64)
     return np.lexsort((keys[:, 0], keys[:, 1], keys[:, 2]))
@@ -223,7 +249,7 @@ def _check_rest(vrms, settle_speed, max_settle_time, material):
 def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, seed=0,
              bond_model: BondModel | None = None, cohesion_while_forming=True, fill_ratio=1.15,
              settle_speed=2e-3, max_settle_time=1.5, background_damping=10.0, rolling_model="cdt",
-             removed_fraction=0.0, n_chunks=None, progress=None, mirror=()) -> Bed:
+             removed_fraction=0.0, n_chunks=None, progress=None, mirror=(), insertion="lattice") -> Bed:
     """Build a settled (optionally bonded) snow bed; see the module docstring.
 
     Args:
@@ -244,6 +270,7 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
             (step 5; needs a ``bond_model``).
         mirror: the box's sides at x = 0 / y = 0 that are mirror planes (``"x"``, ``"y"``; module
             docstring) instead of walls.
+        insertion: ``"lattice"`` or ``"random"``: where the grains start (module docstring, step 1).
     """
     mirror = tuple(sorted(set(mirror)))
     lx, ly = (float(s) for s in size)
@@ -257,19 +284,29 @@ def pack_bed(size, height, radius, material: Material, *, radius_spread=0.1, see
         raise ValueError(f"radius_spread must be in [0, 1), got {radius_spread}")
     if height < 4 * radius or min(lx, ly) < 4 * radius:
         raise ValueError(f"pack_bed: the box {lx}x{ly}x{height} m is under 2 diameters of r={radius} m")
+    if insertion not in ("lattice", "random"):
+        raise ValueError(f"pack_bed: insertion must be 'lattice' or 'random', got {insertion!r}")
     rng = np.random.default_rng(seed)
     rmax = radius * (1 + radius_spread)
-    pos = _hcp_lattice(lx, ly, 4 * fill_ratio * height + 4 * rmax, LATTICE_GAP * rmax)
-    pos = pos[np.argsort(pos[:, 2], kind="stable")]
-    radii = radius * (1 + radius_spread * rng.uniform(-1, 1, len(pos)))
+    if insertion == "lattice":
+        pos = _hcp_lattice(lx, ly, 4 * fill_ratio * height + 4 * rmax, LATTICE_GAP * rmax)
+        pos = pos[np.argsort(pos[:, 2], kind="stable")]
+        radii = radius * (1 + radius_spread * rng.uniform(-1, 1, len(pos)))
+    else:
+        radii = radius * (1 + radius_spread * rng.uniform(-1, 1, int(2 * fill_ratio * 0.6 * lx * ly * height
+                                                                      / (4.0 / 3.0 * math.pi * radius**3)) + 16))
     # keep the lowest spheres holding fill_ratio x the solid of a bed of packing fraction 0.6
     solid = np.cumsum(4.0 / 3.0 * np.pi * radii**3)
     n_keep = int(np.searchsorted(solid, fill_ratio * 0.6 * lx * ly * height)) + 1
-    if n_keep > len(pos):
-        raise ValueError("pack_bed: fill_ratio too large for the insertion lattice")
-    pos, radii = pos[:n_keep], radii[:n_keep]
-    room = (LATTICE_GAP * rmax - radii)[:, None]
-    pos += room * rng.uniform(-1, 1, pos.shape) / math.sqrt(3)
+    if insertion == "lattice":
+        if n_keep > len(pos):
+            raise ValueError("pack_bed: fill_ratio too large for the insertion lattice")
+        pos, radii = pos[:n_keep], radii[:n_keep]
+        room = (LATTICE_GAP * rmax - radii)[:, None]
+        pos += room * rng.uniform(-1, 1, pos.shape) / math.sqrt(3)
+    else:
+        radii = radii[:n_keep]
+        pos = _poisson_gas(lx, ly, n_keep, radius, rmax, rng)
     order = _cell_order(pos, 2 * rmax)
     pos, radii = pos[order], radii[order]
 

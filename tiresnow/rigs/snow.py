@@ -116,7 +116,7 @@ def _pack_grains(cfg, size, depth, seed, progress=None, mirror=()) -> Bed:
     return pack_bed(size, depth, snow.particle_radius_m, snow.grain, radius_spread=snow.radius_spread,
                     seed=seed, bond_model=snow.bed_bond, rolling_model=snow.rolling_model,
                     removed_fraction=snow.removed_fraction, n_chunks=cfg["dem"]["threads"], progress=progress,
-                    mirror=mirror)
+                    mirror=mirror, insertion=snow.insertion)
 
 
 def plate_symmetric(cfg, symmetric=None):

@@ -32,6 +32,7 @@ class SnowSpec:
     particle_radius_m: float        # mean grain radius
     radius_spread: float            # radii uniform in r (1 +- spread)
     removed_fraction: float         # grains removed before bonding (a porous skeleton)
+    insertion: str                  # how the grains enter the box: lattice | random (pack_bed)
     rolling_model: str              # cdt | epsd | none
     rolling_damping: float          # EPSD rolling dashpot ratio
     grain: Material                 # the grains' material (index SNOW)
@@ -85,7 +86,7 @@ def snow_spec(cfg) -> SnowSpec:
                     (SNOW, SYMMETRY): MappingProxyType({"friction": 0.0, "rolling_friction": 0.0,
                                                        "cohesion_energy_density": 0.0})}
     return SnowSpec(particle_radius_m=s["particle_radius_m"], radius_spread=s["radius_spread"],
-                    removed_fraction=s["removed_fraction"], rolling_model=s["rolling_model"],
+                    removed_fraction=s["removed_fraction"], insertion=s["insertion"], rolling_model=s["rolling_model"],
                     rolling_damping=s["rolling_damping"], grain=grain,
                     bed_bond=law if b["enabled"] else None, bond_law=law, base=MappingProxyType(base),
                     base_bond=base_bond, gap_tolerance=b["gap_tolerance"], sinter_bond=sinter,
