@@ -631,6 +631,49 @@ properties:
         maximum: 2147483647
         default: 200
 
+  oedometer_test:
+    description: "The confined-compression (oedometer) rig, tiresnow.rigs.oedometer: the snow in a square box with frictionless side walls, pressed by a piston at a constant speed and unloaded; run by `tiresnow oedometer`."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      box_width_m:
+        description: "Side of the square box [m]; fidelity floor 10 grain diameters."
+        type: number
+        minimum: 0.01
+        maximum: 5.0
+        default: 0.2
+      bed_depth_m:
+        description: "Depth of the packed bed [m]; fidelity floor 6 grain diameters."
+        type: number
+        minimum: 0.01
+        maximum: 5.0
+        default: 0.1
+      piston_speed_m_s:
+        description: "Piston speed, down while loading and up while unloading [m/s] (quasi-static: far below the snow's wave speed; the strain rate is speed / depth)."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 10.0
+        default: 0.05
+      max_pressure_Pa:
+        description: "Piston pressure at which the loading turns into unloading [Pa]."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 1.0e+9
+        default: 4.0e+5
+      max_time_s:
+        description: "Simulated-time cap of a run [s]; a run that reaches it says so (max_pressure_reached, lifted_off)."
+        type: number
+        exclusiveMinimum: 0.0
+        maximum: 100.0
+        default: 5.0
+      seed:
+        description: "Packing seed of the oedometer's first bed [-]; bed k uses seed + k."
+        type: integer
+        minimum: 0
+        maximum: 2147483647
+        default: 300
+
   dem:
     description: "DEM numerics."
     type: object

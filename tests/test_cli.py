@@ -21,9 +21,12 @@ from tiresnow.cli import main
      "--load 1000 2000 1000: the loads of a staircase must be distinct"),
     (["plate", "--radius", "0.1", "--load", "1000", "-2", "--out", "x"], "--load must be > 0"),
     (["tire", "--load", "3000", "--slip", "0.1", "--out", "x", "--config", "missing.yaml"], "missing.yaml"),
+    (["oedometer", "--repeat", "-1", "--out", "x"], "--repeat must be"),
+    (["oedometer", "--out", "x", "--config", "narrow.yaml"], "oedometer_test.box_width_m = 0.1 m spans 7.1 grain diameters"),
 ])
 def test_bad_arguments_exit_2_with_one_line(argv, message, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
+    (tmp_path / "narrow.yaml").write_text("oedometer_test: {box_width_m: 0.1}\n")
     with pytest.raises(SystemExit) as exc:
         raise SystemExit(main(argv))
     assert exc.value.code == 2

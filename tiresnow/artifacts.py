@@ -71,7 +71,7 @@ STUDY_COLUMN = "study_config_sha256"
 
 _KIND_NAMES = {"bed": "bed file", "bed_info": "bed description", "tire_run": "tire run summary",
                "plate_run": "plate run summary", "plate_staircase": "plate staircase summary",
-               "shear_run": "shear run summary", "checkpoint": "checkpoint",
+               "shear_run": "shear run summary", "oedometer_run": "oedometer run summary", "checkpoint": "checkpoint",
                "timeseries": "time series", "table": "table"}
 
 

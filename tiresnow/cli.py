@@ -116,6 +116,10 @@ def parser():
     t.add_argument("--seed", type=_integer("--seed", 0), default=0, help="replicate index (bed seed offset)")
     t.add_argument("--out", type=Path, required=True, help="run directory")
     t.add_argument("--bed", type=Path, help="a packed tire bed (results/<run>/beds/tire_rep*.npz) instead of packing one")
+    o = sub.add_parser("oedometer", parents=[common], help="one confined compression (tiresnow.rigs.oedometer)")
+    o.add_argument("--repeat", type=_integer("--repeat", 0), default=0,
+                   help="bed index (packing seed oedometer_test.seed + K; default 0)")
+    o.add_argument("--out", type=Path, required=True, help="run directory")
     v = sub.add_parser("view", help="open a run's recording in the rerun viewer (127.0.0.1 only)")
     v.add_argument("run_dir", type=Path)
     v.add_argument("--web", action="store_true",
@@ -320,6 +324,13 @@ def _main(args):
                     else:
                         summary = rigs.run_plate_staircase(cfg, bed, args.radius, args.load, args.out,
                                                            progress=not args.quiet)
+            elif args.command == "oedometer":
+                from tiresnow.rigs.oedometer import check_oedometer_fidelity, make_oedometer_bed, run_oedometer_test
+
+                check_oedometer_fidelity(cfg)
+                with runlock.hold_dir(args.out):  # before the packing (the rig's own lock nests in it)
+                    bed = make_oedometer_bed(cfg, args.repeat, progress=progress)
+                    summary = run_oedometer_test(cfg, bed, args.out, progress=not args.quiet)
             else:
                 if args.seed >= cfg["tire_test"]["repeats"]:
                     return _fail(f"--seed must be in [0, {cfg['tire_test']['repeats'] - 1}] (tire_test.repeats)")

@@ -1,4 +1,4 @@
-"""The run summaries as typed records: every key of a tire, plate and shear run's ``summary.json``,
+"""The run summaries as typed records: every key of a tire, plate, shear and oedometer run's ``summary.json``,
 with its type, unit and one line of meaning, in one place.
 
 A rig builds its summary as a dict and passes it through :func:`record`, which refuses a key the
@@ -21,7 +21,7 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Field", "Record", "RECORDS", "TIRE_RUN", "PLATE_RUN", "PLATE_STAIRCASE", "SHEAR_RUN", "record", "std_name", "markdown",
+__all__ = ["Field", "Record", "RECORDS", "TIRE_RUN", "PLATE_RUN", "PLATE_STAIRCASE", "SHEAR_RUN", "OEDOMETER_RUN", "record", "std_name", "markdown",
            "write_docs", "BEGIN", "END"]
 
 TYPES = ("number", "number?", "int", "bool", "str", "list", "object")
@@ -276,7 +276,28 @@ SHEAR_RUN = Record("shear_run", "A shear-box run (`shear/sigma<s>Pa/summary.json
     PROVENANCE,
 ))
 
-RECORDS = {r.kind: r for r in (TIRE_RUN, PLATE_RUN, PLATE_STAIRCASE, SHEAR_RUN)}
+OEDOMETER_RUN = Record("oedometer_run", "A confined-compression run (`tiresnow.rigs.oedometer`)", (
+    _f("pressure_max_Pa", "number", "Pa", "the largest pressure of the loading branch", True),
+    _f("strain_at_max", "number", "-", "axial strain there, (h0 - h) / h0"),
+    _f("density_at_max_kg_m3", "number", "kg/m^3", "bulk density there, the grains' mass / (box area x face height)"),
+    _f("loading_modulus_Pa", "number?", "Pa", "secant dp/d(strain) of the loading branch from half the maximum "
+       "to the maximum"),
+    _f("unloading_modulus_Pa", "number?", "Pa", "secant dp/d(strain) of the unloading branch from the maximum to "
+       "half of it; NaN when not unloaded"),
+    _f("strain_left", "number?", "-", "axial strain when the piston lifted off (or at the end); NaN when not unloaded"),
+    _f("max_pressure_reached", "bool", "", "whether the loading reached oedometer_test.max_pressure_Pa"),
+    _f("lifted_off", "bool", "", "whether the unloading came down to 1 % of it before max_time_s"),
+    _f("box_width_m", "number", "m", "side of the square box"),
+    _f("bed_depth_m", "number", "m", "the bed's packed depth"),
+    _f("surface_m", "number", "m", "the bed's surface, h0 (zero strain)"),
+    _f("density_initial_kg_m3", "number", "kg/m^3", "bulk density of the bed as packed, below h0"),
+    _f("mass_below_piston_fraction", "number", "-", "mass of the grains whose centres are below the face at the "
+       "end / all the grains' (1: none escaped past the piston)"),
+    *_RUN,
+    PROVENANCE,
+))
+
+RECORDS = {r.kind: r for r in (TIRE_RUN, PLATE_RUN, PLATE_STAIRCASE, SHEAR_RUN, OEDOMETER_RUN)}
 
 
 def record(kind: str, values: dict) -> dict:
