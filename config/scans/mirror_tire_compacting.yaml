@@ -1,5 +1,6 @@
-description: "Tire half width with a mirror plane done with images (tire_test.symmetry: half) against the whole width, compacting_stiff: issue #31's statistical check (the images' beds are their own packings, so the comparison is of means over beds, not paired)"
+description: "Tire half width with a mirror plane done with images (tire_test.symmetry: half) against the whole width, compacting_stiff, both packed from a random gas (snow.insertion: random; the lattice's mirror plane loosens the half bed as much as a wall does, docs/domain.md): issue #31's statistical check (the images' beds are their own packings, so the comparison is of means over beds, not paired)"
 configfiles: [../snow/compacting_stiff.yaml]
+set: {snow: {insertion: random}}
 variants:
   full: {}
   half: {tire_test: {symmetry: half}}

@@ -200,9 +200,9 @@ GAS_FRACTION = 0.30  # random insertion: a Poisson-disk gas (2.02 r_max apart) h
 
 def _poisson_gas(lx, ly, n, radius, rmax, rng):
     """At least ``n`` random sphere centres at least 2.02 r_max apart, 1.01 r_max or more inside the
-    box sides and floor (a mirror plane included: a centre that far from it clears its own image),
-    filled with :class:`scipy.stats.qmc.PoissonDisk` (Bridson's maximal sampling) layer by layer;
-    the lowest ``n``."""
+    box sides and floor (a mirror plane included: a centre that far from it clears its own image):
+    :class:`scipy.stats.qmc.PoissonDisk` (Bridson's sampling) fills a box tall enough for them at
+    ``GAS_FRACTION`` (a taller one if it falls short), and the lowest ``n`` are kept."""
     from scipy.stats import qmc
 
     gap = 1.01 * rmax

@@ -4,6 +4,8 @@
 - :func:`run_plate_staircase`  the plate through its loads in one run, :mod:`~tiresnow.rigs.staircase`
 - :func:`run_tire_test`   tire driven over snow at a load and slip (from a shared :func:`drop_tire`
   checkpoint or dropping it itself), :mod:`~tiresnow.rigs.tire`
+- :func:`~tiresnow.rigs.oedometer.run_oedometer_test`  confined compression of the snow (not a study
+  rule), :mod:`~tiresnow.rigs.oedometer`
 - :func:`make_plate_bed`, :func:`make_tire_bed`  the configured snow beds, :mod:`~tiresnow.rigs.snow`
 - :func:`~tiresnow.rigs.snowspec.snow_spec`  the snow resolved once: grain and body materials, pair
   overrides, the bed's bond, the frozen base's, the sintered necks', :mod:`~tiresnow.rigs.snowspec`

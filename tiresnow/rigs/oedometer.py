@@ -12,8 +12,8 @@ falls to ``LIFT_OFF_FRACTION`` of that, or until ``max_time_s``.
 Measured every output interval: the face's height h above the floor, the axial strain
 ε = (h0 − h) / h0 with h0 the bed's surface height (:attr:`~tiresnow.dem.packing.Bed.surface_height`,
 the level a flat face resting on it meets), the piston's pressure p = F_z / W² and the bulk
-density ρ = M / (W² h) (M: the bed's grains' mass, a frozen base's anchors left out; the summary's ``mass_below_piston_fraction`` checks that
-every grain stayed below the face).
+density ρ = M / (W² h) (M: the bed's grains' mass, a frozen base's anchors left out; the summary's
+``mass_below_piston_fraction`` checks that every grain stayed below the face).
 
 Summary: the pressure and the density reached; the **loading and unloading moduli**, the secants
 Δp/Δε of the loading branch from half the maximum pressure to the maximum and of the unloading branch
