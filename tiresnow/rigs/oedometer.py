@@ -34,7 +34,7 @@ import tiresnow.dem as dem
 
 from . import runlock
 from .base import add_bed
-from .probe import attach_probe, finish_run
+from .probe import attach_probe, finish_run, run_counters
 from .snow import DEPTH_DIAMETERS, _pack, attach_sintering, check_contacts, simulation_options
 from .snowspec import SNOW, STEEL, SYMMETRY, snow_spec
 
@@ -141,10 +141,7 @@ def _oedometer_run(cfg, bed, out_dir, progress):
                "box_width_m": float(w), "bed_depth_m": float(bed.height), "surface_m": h0,
                "density_initial_kg_m3": float(mass / (area * h0)),
                "mass_below_piston_fraction": float(sim.masses[grains][x < face(sim)].sum() / mass),
-               "n_particles": int(sim.n_real), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
-               "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
-               "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
-               "seed": int(bed.seed)}
+               **run_counters(sim, wall0, bed.seed)}
     finish_run(out_dir, probe, cols, summary, cfg=cfg, kind="oedometer_run")
     return summary
 

@@ -45,7 +45,7 @@ import tiresnow.dem as dem
 from . import runlock
 from .base import Base, add_bed
 from .measure import overlap_summary, plate_density, plate_first_contact
-from .probe import attach_probe, finish_run
+from .probe import attach_probe, finish_run, run_counters
 from .unload import applied_load, unload_plate
 from .snow import PLATE_DIAMETERS, attach_sintering, plate_symmetric, simulation_options
 from .snowspec import SNOW, STEEL, snow_spec
@@ -195,10 +195,7 @@ def _plate_run(cfg, bed, radius_m, load_N, out_dir, progress, symmetric):
         "pressure_Pa": float(load_N / (math.pi * radius_m**2)), "equilibrium": bool(equilibrium),
         "contact_force_N": float(np.mean(cols["contact_force_N"][window])),
         "bed_depth_m": float(bed.height), "deep_bed": bool(bed.height > 1.5 * p["bed_depth_m"]),
-        "n_particles": int(sim.n_real), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
-        "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
-        "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
-        "seed": int(bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),
+        **run_counters(sim, wall0, bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),
         "zero_offset_m": float(surface - bed.surface_height),
         "sinking_rate_m_s": float((cols["depth_m"][-1] - cols["depth_m"][-hold]) /
                                   max(cols["time_s"][-1] - cols["time_s"][-hold], 1e-12)),

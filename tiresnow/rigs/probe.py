@@ -3,6 +3,8 @@ keeps what the run's last-frame picture needs (``snapshot.png``, :mod:`tiresnow.
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from tiresnow.dem.observers import TimeSeriesProbe, progress_observer
@@ -103,6 +105,16 @@ def write_run_snapshot(path, probe, title=""):
     write_snapshot(path, sim.positions[:n], sim.radii[:n], probe.reference_positions, velocities=sim.velocities[:n],
                    body=body, color_by=probe.color_by,
                    title=title or ", ".join(filter(None, (probe.label, f"t = {sim.time:.3f} s"))))
+
+
+def run_counters(sim, wall0, seed) -> dict:
+    """The summary keys every run record shares (``tiresnow.summaries._RUN``): the grains (not a
+    half or quarter domain's mirror images), the step, the simulated and wall time since
+    ``wall0`` (a :func:`time.perf_counter` reading), the bonds, the bed's ``seed``."""
+    return {"n_particles": int(sim.n_real), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
+            "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
+            "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
+            "seed": int(seed)}
 
 
 def finish_run(out_dir, probe, columns, summary, title="", *, cfg=None, kind=None):

@@ -55,7 +55,7 @@ import numpy as np
 import tiresnow.dem as dem
 
 from . import runlock
-from .probe import attach_probe, finish_run
+from .probe import attach_probe, finish_run, run_counters
 from .snow import _pack, attach_sintering, check_contacts, simulation_options
 from .snowspec import SNOW, STEEL, SYMMETRY, snow_spec
 
@@ -231,10 +231,7 @@ def _shear_run(cfg, bed, normal_stress_Pa, out_dir, progress):
                "box_length_m": float(lx), "box_width_m": float(ly), "box_height_m": float(s["box_height_m"]),
                "shear_plane_m": float(zs), "surface_m": float(bed.surface_height),
                "packing_fraction": float(bed.packing_fraction()), "bulk_density_kg_m3": float(bed.bulk_density()),
-               "n_particles": int(sim.n_particles), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
-               "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
-               "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
-               "seed": int(bed.seed)}
+               **run_counters(sim, wall0, bed.seed)}
     finish_run(out_dir, probe, cols, summary, cfg=cfg, kind="shear_run")
     return summary
 

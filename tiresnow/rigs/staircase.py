@@ -34,7 +34,7 @@ import numpy as np
 from . import runlock
 from .measure import plate_density
 from .plate import _validate, build_plate_simulation, end_state, plate_zero, rest
-from .probe import attach_probe, finish_run
+from .probe import attach_probe, finish_run, run_counters
 from .snow import plate_symmetric
 from .unload import applied_load, set_vertical_load_ramp, unload_plate
 
@@ -104,10 +104,7 @@ def _staircase(cfg, bed, radius_m, loads, out_dir, progress, symmetric):
     summary = {"radius_m": radius_m, "loads_N": list(loads), "pressure_Pa": [f / (math.pi * radius_m**2) for f in loads],
                **{key: steps[key] for key in STEP_KEYS}, "steps_at_rest": int(at_rest), "equilibrium": bool(equilibrium),
                "bed_depth_m": float(bed.height), "deep_bed": bool(bed.height > 1.5 * p["bed_depth_m"]),
-               "n_particles": int(sim.n_real), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
-               "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
-               "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
-               "seed": int(bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),
+               **run_counters(sim, wall0, bed.seed), "surface_m": float(surface), "surface_mean_m": float(bed.surface_height),
                "zero_offset_m": float(surface - bed.surface_height)}
     summary.update(end_state(sim, cfg, plate, centre, radius_m, half_t, footprint, rho_before, mass_before))
     if cycles and equilibrium:  # the top step's unload, from the loaded end state

@@ -61,7 +61,7 @@ from . import runlock
 from .measure import (bed_motion, detect_steady, overlap_summary, rut_at_stations, rut_height, station_window,
                       steady_drift_tolerance, track_density, window_drift)
 from .base import Base, add_bed
-from .probe import attach_probe, finish_run, probe_interval_steps
+from .probe import attach_probe, finish_run, probe_interval_steps, run_counters
 from .snow import attach_sintering, simulation_options, tire_geometry, tire_symmetric
 from .snowspec import RUBBER, SNOW, STEEL, snow_spec
 
@@ -443,13 +443,11 @@ def _tire_run(cfg, bed, load_N, slip, repeat, out_dir, progress, rigid_bed, symm
     rho1, top1 = track_density(p, radii, masses, x_lo, x_hi, track, bin_w)
     summary.update({"track_density_before_kg_m3": rho0, "track_density_after_kg_m3": rho1,
                     "track_column_mass_retained": float(rho1 * top1 / (rho0 * top0))})
-    summary.update({"n_particles": int(n), "dt_s": float(sim.dt), "sim_time_s": float(sim.time),
-                    "wall_time_s": float(time.perf_counter() - wall0), "bonds_broken": int(sim.bonds_broken_total),
-                    "bonds_total": int(len(sim.bonds_broken)), "bonds_sintered": int(sim.bonds_sintered_total),
+    summary.update({**run_counters(sim, wall0, bed.seed),
                     "asleep_fraction": float(sim.asleep_fraction()),
                     "asleep_pair_fraction": float(sim.asleep_pair_fraction()),
                     "radius_m": float(r), "width_m": float(b),
-                    "seed": int(bed.seed), "surface_m": float(surface)})
+                    "surface_m": float(surface)})
     c = sim.body(tire).position
     h0 = min(max(surface - low(sim), 0.0), r)
     half_contact = math.sqrt(2.0 * r * h0 - h0 * h0)  # R sin(theta_f)
