@@ -126,7 +126,7 @@ def _oedometer_run(cfg, bed, out_dir, progress):
     unload_start, reached, lifted = math.nan, False, False
     while sim.time < o["max_time_s"] - 1e-12:
         sim.run_steps(every)
-        p = probe.columns()["pressure_Pa"][-1]
+        p = pressure(sim)  # the state the probe has just sampled
         if not reached and p >= p_max:
             reached, unload_start = True, float(sim.time)
             sim.bodies[piston] = replace(sim.bodies[piston], velocity=(0, 0, v, 0, 0, 0))
